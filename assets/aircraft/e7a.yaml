@@ -10,6 +10,12 @@
 # = trailing edge left (nose-left yawing moment). Forces are computed at the aero reference point
 # and their moments transferred to the CG by r x F.
 name: e7a
+# The geometry of the attachment points comes from the mesh's named nodes (docs/meshes.md): the
+# UARRSI (`uarrsi`), the engines' thrust points (`engine_left`, `engine_right`) and the wake
+# sampling points (`nose`, `wingtip_left`, `wingtip_right`, `tail`, `fin_top`), all from the CG
+# node `cg`. assets/meshes/generate_meshes.py documents each dimension and its source. A point
+# written here as well must agree with its node within 1 mm, or the aircraft is refused.
+mesh: ../meshes/e7a.glb
 
 mass:
   mass_kg: 65000             # sheet 2.1 / 6: default mass during refuelling (E); scenarios override it
@@ -81,12 +87,12 @@ engines:
   density_lapse_exponent: 0.7
   mach_lapse_per_mach: 0.261
   spool_time_constant_s: 1.2 # sheet 2.2 small-perturbation first-order time constant (A)
-  positions:                 # sheet 2.1 / 6: thrust point 1.1 m below, 0.29 m ahead of the CG, y +-4.92 m [FG-738] (S derived)
+  # Thrust points from the mesh nodes engine_left / engine_right: 1.1 m below, 0.29 m ahead of
+  # the CG, y +-4.92 m (sheet 2.1 / 6 [FG-738], S derived).
+  positions:
     - name: left
-      p_OB_m: [0.29, -4.92, 1.1]
       axis_OB: [1.0, 0.0, 0.0]   # thrust along body x (the [FG-738] +-1 deg toe is neglected, A)
     - name: right
-      p_OB_m: [0.29, 4.92, 1.1]
       axis_OB: [1.0, 0.0, 0.0]
 
 controls:
@@ -96,11 +102,5 @@ controls:
   stabiliser_rad: [-0.23, 0.07]  # 737-class trim range, about 13 deg nose-up to 4 deg nose-down (E)
   throttle: [0.0, 1.0]           # fraction of available thrust
 
-points:
-  p_OB_uarrsi_m: [10.8, 0.0, -2.0]   # sheet 2.4 / 6 UARRSI from the CG (E)
-  wake_sampling_OB_m:                # where the wake field is sampled (A): nose, wing tips, tail, fin top
-    nose: [16.3, 0.0, 0.0]           # sheet 2.4: CG 16.3 m aft of the nose (E)
-    wingtip_left: [-3.5, -17.155, -0.8]   # half span [FG-738]; tips ~3.5 m aft of the CG by the 25 deg sweep (E), dihedral (E)
-    wingtip_right: [-3.5, 17.155, -0.8]
-    tail: [-14.6, 0.0, -1.0]         # sheet 2.1: -700 horizontal-tail arm 14.6 m (E)
-    fin_top: [-15.5, 0.0, -7.5]      # sheet 2.1: fin arm 13.6 m (E) plus sweep; height 12.5 m overall [RAAF-BBJ]
+# points: the UARRSI (10.8, 0, -2.0) m from the CG (sheet 2.4 / 6, E) and the wake sampling
+# points (nose, wing tips at the tip quarter chord, tail, fin top) come from the mesh nodes.

@@ -5,6 +5,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "aar/mesh_asset.hpp"
 #include "aar/units.hpp"
 #include "aar/yaml_reader.hpp"
 
@@ -116,6 +117,30 @@ AircraftParams read(const YamlFile& file) {
   p.source_file = file.path();
   const YamlMap root = file.root();
   p.name = root.string("name");
+  // The mesh first: its nodes give the points below. The engine nodes are named after the
+  // engines, so they are checked once the engine list is read.
+  const std::vector<std::string> kWakePoints{"nose", "wingtip_left", "wingtip_right", "tail",
+                                             "fin_top"};
+  if (root.has("mesh")) {
+    std::vector<std::string> nodes{"uarrsi"};
+    nodes.insert(nodes.end(), kWakePoints.begin(), kWakePoints.end());
+    p.mesh = std::make_shared<const MeshAsset>(load_mesh_at_key(root, "mesh", "cg", nodes));
+  }
+  // A point from the mesh node `node` (agreeing with `key` of `m` when the file gives it too), or
+  // from the key alone without a mesh.
+  auto point = [&](const YamlMap& m, const std::string& key, const std::string& node) {
+    if (!p.mesh) {
+      return m.vec3(key);
+    }
+    if (!p.mesh->has_node(node)) {
+      throw m.error_here("the mesh " + p.mesh->file + " has no node '" + node + "' for " +
+                         m.key_path(key) + "; the file has nodes: " + p.mesh->node_list());
+    }
+    const std::optional<Vec3> written =
+        m.has(key) ? std::optional<Vec3>(m.vec3(key)) : std::nullopt;
+    return agree_with_mesh(p.mesh->point(node), written, m.location_of(key), m.key_path(key),
+                           p.mesh->file, node);
+  };
 
   // --- mass --------------------------------------------------------------------------------------
   {
@@ -218,7 +243,7 @@ AircraftParams read(const YamlFile& file) {
     for (const YamlMap& em : e.maps("positions")) {
       EngineInstall inst;
       inst.name = em.string("name");
-      inst.p_OB_m = unit_vec3(em, "p_OB", "m");
+      inst.p_OB_m = point(em, unit_key(em, "p_OB", "m"), "engine_" + inst.name);
       const Vec3 axis = em.vec3("axis_OB");
       if (!(axis.norm() > 0.5 && axis.norm() < 1.5)) {
         throw em.error("axis_OB", "a vector of length " + std::to_string(axis.norm()),
@@ -245,11 +270,17 @@ AircraftParams read(const YamlFile& file) {
   }
   // --- points ------------------------------------------------------------------------------------
   {
-    const YamlMap pt = root.map("points");
-    p.p_OB_uarrsi_m = unit_vec3(pt, "p_OB_uarrsi", "m");
-    const YamlMap ws = pt.map(unit_key(pt, "wake_sampling_OB", "m"));
-    for (const char* name : {"nose", "wingtip_left", "wingtip_right", "tail", "fin_top"}) {
-      p.wake_sampling_OB_m.push_back({name, ws.vec3(name)});
+    // With a mesh the whole section may be left out (an empty map stands in for it).
+    const YamlMap pt = p.mesh && !root.has("points")
+                           ? YamlMap(YAML::Node(YAML::NodeType::Map), "points", root.source_of())
+                           : root.map("points");
+    p.p_OB_uarrsi_m = point(pt, unit_key(pt, "p_OB_uarrsi", "m"), "uarrsi");
+    const std::string ws_key = unit_key(pt, "wake_sampling_OB", "m");
+    const YamlMap ws = p.mesh && !pt.has(ws_key) ? YamlMap(YAML::Node(YAML::NodeType::Map),
+                                                           pt.key_path(ws_key), root.source_of())
+                                                 : pt.map(ws_key);
+    for (const std::string& name : kWakePoints) {
+      p.wake_sampling_OB_m.push_back({name, point(ws, name, name)});
     }
     ws.finish();
     pt.finish();

@@ -5,13 +5,16 @@
 
 #include <algorithm>
 #include <assimp/Importer.hpp>
+#include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <limits>
 #include <set>
 #include <sstream>
 
 #include "aar/timeseries.hpp"
+#include "aar/yaml_reader.hpp"
 
 namespace aar {
 
@@ -19,11 +22,28 @@ namespace {
 
 using Mat4 = Eigen::Matrix4d;
 
+/// glTF stores 32-bit floats: a translation written as 16.3 m holds 16.299999237 m. Every element
+/// of a node's transform is read at that precision, as the shortest decimal that rounds to the
+/// same float (16.3), and so is each composed node position: a node and the same number written
+/// in a scenario then agree exactly and messages show what the generator wrote. The change is
+/// below float resolution (6e-8 relative), far inside the 1 mm agreement tolerance.
+double float_decimal(double v) {
+  const float f = static_cast<float>(v);
+  if (!std::isfinite(f)) {
+    return v;
+  }
+  char buf[32];
+  const auto end = std::to_chars(buf, buf + sizeof buf, f).ptr;
+  double d = v;
+  std::from_chars(buf, end, d);
+  return d;
+}
+
 Mat4 to_eigen4(const aiMatrix4x4& m) {
   Mat4 r;
   r << m.a1, m.a2, m.a3, m.a4, m.b1, m.b2, m.b3, m.b4, m.c1, m.c2, m.c3, m.c4, m.d1, m.d2, m.d3,
       m.d4;
-  return r;
+  return r.unaryExpr([](double v) { return float_decimal(v); });
 }
 
 struct FlatNode {
@@ -168,6 +188,9 @@ MeshAsset load_mesh_asset(const std::string& file, const std::string& reference_
     const Mat4 T_rel = T_ref_inv * f.T_scene_node;  // node -> reference, glTF axes
     MeshNode mn;
     mn.p_m = R_BG * T_rel.block<3, 1>(0, 3);
+    for (int i = 0; i < 3; ++i) {
+      mn.p_m[i] = float_decimal(mn.p_m[i]);  // the sum of decimals, back at float precision
+    }
     mn.R = R_BG * T_rel.block<3, 3>(0, 0) * R_BG.transpose();
     asset.nodes.emplace(f.node->mName.C_Str(), mn);  // first occurrence wins for duplicates
 
@@ -225,6 +248,17 @@ MeshAsset load_mesh_asset(const std::string& file, const std::string& reference_
                     "no triangle mesh in the file (only empty nodes: " + join(all_names) + ")");
   }
   return asset;
+}
+
+MeshAsset load_mesh_at_key(const YamlMap& m, const std::string& key,
+                           const std::string& reference_node,
+                           const std::vector<std::string>& required_nodes) {
+  const std::string file = m.existing_file(key);
+  try {
+    return load_mesh_asset(file, reference_node, required_nodes);
+  } catch (const MeshError& e) {
+    throw InputError(m.location_of(key), m.key_path(key) + ": " + e.what());
+  }
 }
 
 const std::vector<std::string>& ownship_required_nodes() {
@@ -287,20 +321,39 @@ BoomMeshGeometry boom_geometry(const MeshAsset& a) {
   return g;
 }
 
+namespace {
+/// A difference for a message: 4 significant digits (0.1, not 0.09999999999999964).
+std::string format_difference(double d) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.4g", d);
+  return buf;
+}
+}  // namespace
+
+std::string mesh_node_source(const std::string& mesh_file, const std::string& node) {
+  return "the mesh " + mesh_file + " node '" + node + "'";
+}
+
+Vec3 agree_with_source(const Vec3& value, const std::optional<Vec3>& file_value,
+                       const SourceLocation& where, const std::string& key_path,
+                       const std::string& source, double tolerance) {
+  if (file_value) {
+    const double d = (*file_value - value).norm();
+    if (!(d <= tolerance)) {
+      throw InputError(where, key_path, format_vec3(*file_value),
+                       format_vec3(value) + " as " + source + " gives it (within " +
+                           format_double(tolerance) + " m; the two differ by " +
+                           format_difference(d) + " m): remove the key or make the two agree");
+    }
+  }
+  return value;
+}
+
 Vec3 agree_with_mesh(const Vec3& mesh_value, const std::optional<Vec3>& file_value,
                      const SourceLocation& where, const std::string& key_path,
                      const std::string& mesh_file, const std::string& mesh_node, double tolerance) {
-  if (file_value) {
-    const double d = (*file_value - mesh_value).norm();
-    if (!(d <= tolerance)) {
-      throw InputError(where, key_path, format_vec3(*file_value),
-                       format_vec3(mesh_value) + " as the mesh " + mesh_file + " node '" +
-                           mesh_node + "' gives it (within " + format_double(tolerance) +
-                           " m; the two differ by " + format_double(d) +
-                           " m): remove the key or make the two agree");
-    }
-  }
-  return mesh_value;
+  return agree_with_source(mesh_value, file_value, where, key_path,
+                           mesh_node_source(mesh_file, mesh_node), tolerance);
 }
 
 double agree_with_mesh(double mesh_value, const std::optional<double>& file_value,
@@ -311,9 +364,9 @@ double agree_with_mesh(double mesh_value, const std::optional<double>& file_valu
     const double d = std::abs(*file_value - mesh_value);
     if (!(d <= tolerance)) {
       throw InputError(where, key_path, format_double(*file_value),
-                       format_double(mesh_value) + " as the mesh " + mesh_file + " node '" +
-                           mesh_node + "' gives it (within " + format_double(tolerance) +
-                           " m; the two differ by " + format_double(d) +
+                       format_double(mesh_value) + " as " + mesh_node_source(mesh_file, mesh_node) +
+                           " gives it (within " + format_double(tolerance) +
+                           " m; the two differ by " + format_difference(d) +
                            " m): remove the key or make the two agree");
     }
   }

@@ -7,34 +7,17 @@
 #include <vector>
 
 #include "aar/atmosphere.hpp"
+#include "aar/mesh_asset.hpp"
 #include "aar/units.hpp"
 
 namespace aar {
 namespace {
-
-namespace fs = std::filesystem;
 
 const std::vector<std::string> kTankerKeys = {
     "path",          "speed_kcas",   "speed_ktas",        "altitude_ft",
     "heading_deg",   "bank_deg",     "straight_length_m", "leg_time_s",
     "start_north_m", "start_east_m", "mass_kg",           "wake",
     "mesh"};
-
-// A file named by `key`, relative to the folder of the file the key is written in; must exist.
-std::string existing_file(const YamlMap& m, const std::string& key) {
-  const std::string written = m.string(key);
-  fs::path p(written);
-  if (p.is_relative()) {
-    const fs::path from = fs::path(m.location_of(key).file).parent_path();
-    p = from / p;
-  }
-  std::error_code ec;
-  if (!fs::is_regular_file(p, ec)) {
-    throw m.error(key, "'" + written + "' (" + p.string() + " does not exist)",
-                  "an existing file (relative paths are taken from the scenario file's folder)");
-  }
-  return p.lexically_normal().string();
-}
 
 }  // namespace
 
@@ -102,13 +85,17 @@ TankerSpec read_tanker_spec(const YamlMap& m) {
 
   if (auto w = m.optional_map("wake")) {
     TankerWakeSpec ws;
-    ws.table_path = existing_file(*w, "table");
+    ws.table_path = w->existing_file("table");
     ws.fade_distance_m =
         w->number_or("fade_distance_m", ws.fade_distance_m, Range::open_closed(0.0, 10000.0));
     w->finish({"table", "fade_distance_m"});
     s.wake = ws;
   }
-  if (m.has("mesh")) s.mesh_path = existing_file(m, "mesh");
+  if (m.has("mesh")) {
+    s.mesh = std::make_shared<const MeshAsset>(
+        load_mesh_at_key(m, "mesh", "cg", tanker_required_nodes()));
+    s.mesh_path = s.mesh->file;
+  }
   m.finish(kTankerKeys);
   validate_tanker_path(s.path);  // cannot fail after the checks above; a programmer-error guard
   return s;

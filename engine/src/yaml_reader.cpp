@@ -254,6 +254,17 @@ std::string YamlMap::path_value(const std::string& key) const {
   return (base / p).lexically_normal().string();
 }
 
+std::string YamlMap::existing_file(const std::string& key) const {
+  const std::string p = path_value(key);
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(p, ec)) {
+    throw error(key, "'" + string(key) + "' (" + p + " does not exist)",
+                "an existing file (relative paths are taken from the folder of the file that "
+                "sets the key)");
+  }
+  return p;
+}
+
 std::string YamlMap::choice(const std::string& key, const std::vector<std::string>& choices) const {
   const std::string v = string(key);
   for (const auto& c : choices) {

@@ -83,8 +83,8 @@ TEST(TankerSpec, RefusesBadInputWithFileLineKeyFoundExpected) {
       base + "  speed_ktas: 400\n  bank_deg: 20\n  wake:\n    table: nowhere.wake\n", "/x/s.yaml");
   EXPECT_EQ(wake,
             "/x/s.yaml:8:12: tanker.wake.table: found 'nowhere.wake' (/x/nowhere.wake does not "
-            "exist), expected an existing file (relative paths are taken from the scenario file's "
-            "folder)");
+            "exist), expected an existing file (relative paths are taken from the folder of the "
+            "file that sets the key)");
   EXPECT_EQ(error_of("tanker:\n  path: loop\n", "s.yaml"),
             "s.yaml:2:9: tanker.path: found 'loop', expected one of 'straight', 'turn' or "
             "'racetrack'");

@@ -6,6 +6,7 @@
 /// a second aircraft is a second file. Body axes OB: origin at the CG, x forward, y right, z down.
 
 #include <array>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -13,6 +14,8 @@
 #include "aar/mass_properties.hpp"
 
 namespace aar {
+
+struct MeshAsset;
 
 /// A coefficient tabulated against Mach number, linearly interpolated, held constant outside the
 /// table (the JSBSim convention).
@@ -97,11 +100,18 @@ struct AircraftParams {
   Vec3 p_OB_uarrsi_m = Vec3::Zero();
   std::vector<SamplingPoint>
       wake_sampling_OB_m;  ///< nose, wingtip_left, wingtip_right, tail, fin_top
+  /// The aircraft's mesh (the file's `mesh` key), null without one. With a mesh, the UARRSI, the
+  /// engines' thrust points and the wake sampling points come from its nodes (`uarrsi`,
+  /// `engine_<name>`, `nose`, ...); a number the file also gives must agree with the node.
+  std::shared_ptr<const MeshAsset> mesh;
 };
 
 /// Reads an aircraft file strictly: every key required, every unit in its key name, unknown keys
-/// refused, mass positive, inertia positive definite, tables ordered. Throws aar::InputError
-/// naming file, line, key, what was found and what was expected.
+/// refused, mass positive, inertia positive definite, tables ordered. With a `mesh` key (a glTF
+/// file, relative to the aircraft file) the point keys (`points.p_OB_uarrsi_m`,
+/// `points.wake_sampling_OB_m.*`, `engines.positions[].p_OB_m`) may be left out: the mesh nodes
+/// give them; if a point is also written, it must agree with its node within 1 mm. Throws
+/// aar::InputError naming file, line, key, what was found and what was expected.
 AircraftParams load_aircraft(const std::string& path);
 /// Same, from text (tests); `name` stands for the file in messages.
 AircraftParams parse_aircraft(const std::string& text, const std::string& name);

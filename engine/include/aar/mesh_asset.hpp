@@ -89,6 +89,15 @@ struct MeshAsset {
 MeshAsset load_mesh_asset(const std::string& file, const std::string& reference_node,
                           const std::vector<std::string>& required_nodes);
 
+class YamlMap;
+
+/// Loads the mesh file named by `key` of `m` (resolved against the folder of the file that sets
+/// the key; it must exist) with load_mesh_asset. Errors are InputErrors at the key:
+/// "s.yaml:4:9: tanker.mesh: FILE: required node 'boom_pivot' not found; the file has nodes: ...".
+MeshAsset load_mesh_at_key(const YamlMap& m, const std::string& key,
+                           const std::string& reference_node,
+                           const std::vector<std::string>& required_nodes);
+
 /// The nodes each asset kind must have.
 const std::vector<std::string>& ownship_required_nodes();  ///< cg, uarrsi, engine_*, wake points
 const std::vector<std::string>& tanker_required_nodes();   ///< cg, boom_pivot
@@ -134,6 +143,13 @@ inline constexpr double kMeshAgreementTolerance_m = 1e-3;
 ///   "s.yaml:12:5: ownship.uarrsi_m: found (10.9, 0, -2), expected (10.8, 0, -2) as the mesh
 ///    e7a.glb node 'uarrsi' gives it (within 0.001 m; the two differ by 0.1 m): remove the key
 ///    or make the two agree"
+/// The same check against any source of the value, named in `source` ("the mesh e7a.glb node
+/// 'uarrsi'", "the aircraft file e7a.yaml"): "... expected (10.8, 0, -2) as <source> gives it ...".
+Vec3 agree_with_source(const Vec3& value, const std::optional<Vec3>& file_value,
+                       const SourceLocation& where, const std::string& key_path,
+                       const std::string& source, double tolerance = kMeshAgreementTolerance_m);
+/// "the mesh FILE node 'NODE'" (the `source` of agree_with_source for a mesh node).
+std::string mesh_node_source(const std::string& mesh_file, const std::string& node);
 Vec3 agree_with_mesh(const Vec3& mesh_value, const std::optional<Vec3>& file_value,
                      const SourceLocation& where, const std::string& key_path,
                      const std::string& mesh_file, const std::string& mesh_node,

@@ -16,6 +16,7 @@
 ///       fade_distance_m: 100
 ///     mesh: ../assets/tanker/kc30a.glb   # optional placeholder, not read yet
 
+#include <memory>
 #include <optional>
 #include <string>
 
@@ -27,6 +28,8 @@
 #include "aar/yaml_reader.hpp"
 
 namespace aar {
+
+struct MeshAsset;
 
 /// Where the wake comes from and how it fades out.
 struct TankerWakeSpec {
@@ -40,7 +43,10 @@ struct TankerSpec {
   double speed_cas_mps = 0;  ///< calibrated airspeed at that altitude [m/s] (for outputs)
   double mass_kg = 0.0;      ///< tanker mass [kg] (for the wake consistency check and outputs)
   std::optional<TankerWakeSpec> wake;
-  std::string mesh_path;  ///< resolved path of the tanker mesh, empty if none (not read yet)
+  std::string mesh_path;  ///< resolved path of the tanker mesh (`mesh:`), empty if none
+  /// The tanker's mesh, read with the spec (null without `mesh:`): its `boom_pivot` node places
+  /// the boom pivot.
+  std::shared_ptr<const MeshAsset> mesh;
 };
 
 /// Reads and validates a `tanker:` mapping; relative file paths are resolved against the folder of

@@ -82,6 +82,9 @@ class YamlMap {
   std::string string_or(const std::string& key, const std::string& fallback) const;
   /// A file path: relative paths are resolved against the folder of the file that set the key.
   std::string path_value(const std::string& key) const;
+  /// path_value() of a file that must exist (an InputError at the key, with the resolved path,
+  /// if it does not).
+  std::string existing_file(const std::string& key) const;
   /// A string that must be one of `choices`.
   std::string choice(const std::string& key, const std::vector<std::string>& choices) const;
   std::string choice_or(const std::string& key, const std::vector<std::string>& choices,
