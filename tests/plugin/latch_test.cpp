@@ -113,6 +113,7 @@ TEST(Latch, EveryDisconnectCause) {
       {"too short", [](LatchInputs* in) { in->length_m = 10.9; }, LatchCause::kExtensionLimit},
       {"too long", [](LatchInputs* in) { in->length_m = 17.1; }, LatchCause::kExtensionLimit},
       {"load", [](LatchInputs* in) { in->nozzle_load_N = 1.01e5; }, LatchCause::kNozzleLoad},
+      {"boom strike", [](LatchInputs* in) { in->boom_strike = true; }, LatchCause::kBoomStrike},
       {"command", [](LatchInputs* in) { in->disconnect_command = true; }, LatchCause::kCommand},
   };
   for (const auto& c : cases) {
@@ -149,7 +150,27 @@ TEST(Latch, CommandInContactAndRearmAfterTheDelay) {
   EXPECT_EQ(tr->to, LatchPhase::kContact);
 }
 
+TEST(Latch, BoomStrikeInContactDisconnectsAndOutranksACommand) {
+  LatchState s;
+  ASSERT_TRUE(advance_latch(kLatch, kEnvelope, &s, nominal_inputs(0.0)));  // free -> contact
+  LatchInputs in = nominal_inputs(0.1);
+  in.boom_strike = true;
+  in.disconnect_command = true;
+  const auto tr = advance_latch(kLatch, kEnvelope, &s, in);
+  ASSERT_TRUE(tr);
+  EXPECT_EQ(tr->from, LatchPhase::kContact);
+  EXPECT_EQ(tr->to, LatchPhase::kDisconnect);
+  EXPECT_EQ(tr->cause, LatchCause::kBoomStrike);
+  // A strike while free changes nothing (the event is the monitor's; nothing to disconnect).
+  LatchState free_state;
+  LatchInputs far = nominal_inputs(0.0);
+  far.nozzle_distance_m = 5.0;
+  far.boom_strike = true;
+  EXPECT_FALSE(advance_latch(kLatch, kEnvelope, &free_state, far));
+}
+
 TEST(Latch, NamesAreTheEventWords) {
+  EXPECT_EQ(cause_name(LatchCause::kBoomStrike), "boom_strike");
   EXPECT_EQ(phase_name(LatchPhase::kDisconnect), "disconnect");
   EXPECT_EQ(cause_name(LatchCause::kElevationLimit), "elevation_limit");
   EXPECT_EQ(cause_name(LatchCause::kExtensionLimit), "extension_limit");

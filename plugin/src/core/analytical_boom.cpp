@@ -56,7 +56,7 @@ BoomStep AnalyticalBoom::evaluate(double t_s, const TankerKinematics& t,
 }
 
 BoomStep AnalyticalBoom::update(double t_s, const TankerKinematics& t, const OwnshipKinematics& o,
-                                bool disconnect_command) {
+                                bool disconnect_command, bool boom_strike) {
   const BoomStep before = compute(t_s, t, o);
   LatchInputs in;
   in.t_s = t_s;
@@ -67,6 +67,7 @@ BoomStep AnalyticalBoom::update(double t_s, const TankerKinematics& t, const Own
   in.length_m = before.loads.coordinates.length_m;
   in.nozzle_load_N = before.F_OB_applied_N.norm();
   in.disconnect_command = disconnect_command;
+  in.boom_strike = boom_strike;
   const auto tr = advance_latch(p_.latch, p_.envelope, &latch_, in);
   BoomStep s = tr ? compute(t_s, t, o) : before;
   s.transition = tr;

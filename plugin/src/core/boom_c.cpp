@@ -231,8 +231,12 @@ const char* aar_boom_phase_name(int phase) {
   }
 }
 
+static_assert(static_cast<int>(aar::boom::LatchCause::kBoomStrike) == AAR_BOOM_CAUSE_BOOM_STRIKE &&
+                  static_cast<int>(aar::boom::LatchCause::kCommand) == AAR_BOOM_CAUSE_COMMAND,
+              "the C API's cause numbers are LatchCause's");
+
 const char* aar_boom_cause_name(int cause) {
-  if (cause < 0 || cause > AAR_BOOM_CAUSE_REARMED) return "";
+  if (cause < 0 || cause > AAR_BOOM_CAUSE_BOOM_STRIKE) return "";
   // cause_name returns views of string literals, so .data() is NUL-terminated.
   return aar::boom::cause_name(static_cast<aar::boom::LatchCause>(cause)).data();
 }

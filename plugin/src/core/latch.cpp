@@ -38,6 +38,8 @@ std::string_view cause_name(LatchCause c) noexcept {
       return "extension_limit";
     case LatchCause::kNozzleLoad:
       return "nozzle_load";
+    case LatchCause::kBoomStrike:
+      return "boom_strike";
     case LatchCause::kCommand:
       return "command";
     case LatchCause::kRearmed:
@@ -64,6 +66,7 @@ std::optional<LatchTransition> advance_latch(const LatchParams& lp, const BoomEn
       }
       return std::nullopt;
     case LatchPhase::kContact:
+      if (in.boom_strike) return go(LatchPhase::kDisconnect, LatchCause::kBoomStrike);
       if (in.disconnect_command) return go(LatchPhase::kDisconnect, LatchCause::kCommand);
       // Hysteresis: contact is lost only beyond radius + hysteresis, so a nozzle sitting on the
       // capture radius cannot chatter between free and contact.
@@ -85,6 +88,7 @@ std::optional<LatchTransition> advance_latch(const LatchParams& lp, const BoomEn
       if (in.nozzle_load_N > lp.nozzle_load_limit_N) {
         return go(LatchPhase::kDisconnect, LatchCause::kNozzleLoad);
       }
+      if (in.boom_strike) return go(LatchPhase::kDisconnect, LatchCause::kBoomStrike);
       if (in.disconnect_command) return go(LatchPhase::kDisconnect, LatchCause::kCommand);
       return std::nullopt;
     case LatchPhase::kDisconnect:

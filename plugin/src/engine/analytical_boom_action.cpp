@@ -54,8 +54,10 @@ void AnalyticalBoomAction::apply(const aar::SubstepContext& ctx) {
     ++next_disconnect_;
   }
   command_pending_ = false;
-  last_ =
-      model_.update(ctx.t_s, to_kinematics(tanker_()), to_kinematics(ownship_->state()), command);
+  const bool strike = strike_pending_;
+  strike_pending_ = false;
+  last_ = model_.update(ctx.t_s, to_kinematics(tanker_()), to_kinematics(ownship_->state()),
+                        command, strike);
   if (!loads_model_) {
     // model: none (the trainer before the boom model): no boom loads anywhere (the nozzle-load
     // limit is switched off in the constructor, so the state machine never sees them either).

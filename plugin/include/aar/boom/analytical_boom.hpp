@@ -32,7 +32,7 @@ class AnalyticalBoom {
   /// Advances the latch state machine at time t_s with this state, then returns the loads to apply
   /// for the substep starting at t_s.
   BoomStep update(double t_s, const TankerKinematics& tanker, const OwnshipKinematics& ownship,
-                  bool disconnect_command = false);
+                  bool disconnect_command = false, bool boom_strike = false);
   /// The loads for this state without changing the latch state.
   BoomStep evaluate(double t_s, const TankerKinematics& tanker,
                     const OwnshipKinematics& ownship) const;

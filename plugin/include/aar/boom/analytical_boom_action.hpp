@@ -33,6 +33,8 @@ class AnalyticalBoomAction final : public aar::Action {
 
   /// Requests a disconnect at the next substep (a command from the scenario or a pilot).
   void command_disconnect() { command_pending_ = true; }
+  /// A boom strike was found after the last substep: the latch logic sees it at the next one.
+  void report_boom_strike() { strike_pending_ = true; }
   /// The last evaluation (coordinates, every load stage, ramp, phase).
   const BoomStep& last() const { return last_; }
   const AnalyticalBoom& model() const { return model_; }
@@ -50,6 +52,7 @@ class AnalyticalBoomAction final : public aar::Action {
   std::vector<double> disconnect_at_s_;
   std::size_t next_disconnect_ = 0;
   bool command_pending_ = false;
+  bool strike_pending_ = false;
   bool loads_model_ = true;  ///< false for BoomModel::kNone
   bool apply_loads_ = true;
   BoomStep last_;

@@ -48,7 +48,8 @@ typedef enum aar_boom_cause {
   AAR_BOOM_CAUSE_EXTENSION_LIMIT,
   AAR_BOOM_CAUSE_NOZZLE_LOAD,
   AAR_BOOM_CAUSE_COMMAND,
-  AAR_BOOM_CAUSE_REARMED
+  AAR_BOOM_CAUSE_REARMED,
+  AAR_BOOM_CAUSE_BOOM_STRIKE /* the boom hit the ownship away from the receptacle (host-detected) */
 } aar_boom_cause;
 
 /* Every parameter of aar::boom::BoomParams, flattened. */

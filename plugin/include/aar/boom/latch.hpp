@@ -24,6 +24,7 @@ enum class LatchCause {
   kNozzleLoad,      ///< latched -> disconnect
   kCommand,         ///< latched or contact -> disconnect
   kRearmed,         ///< disconnect -> free: rearm delay elapsed
+  kBoomStrike,  ///< latched or contact -> disconnect: the boom hit the ownship off the receptacle
 };
 
 std::string_view phase_name(LatchPhase p) noexcept;  ///< "free", "contact", "latched", "disconnect"
@@ -45,6 +46,7 @@ struct LatchInputs {
   double length_m = 0.0;
   double nozzle_load_N = 0.0;  ///< |applied nozzle force| (with ramp)
   bool disconnect_command = false;
+  bool boom_strike = false;  ///< a boom strike began (boom tube or telescope hit the ownship)
 };
 
 struct LatchTransition {
@@ -55,7 +57,8 @@ struct LatchTransition {
 };
 
 /// Advances `state` by at most one transition. Envelope and load are checked only when latched;
-/// the first failing check wins in the order elevation, azimuth, extension, load, command.
+/// the first failing check wins in the order elevation, azimuth, extension, load, boom strike,
+/// command. A boom strike in contact also disconnects.
 std::optional<LatchTransition> advance_latch(const LatchParams& lp, const BoomEnvelope& env,
                                              LatchState* state, const LatchInputs& in) noexcept;
 
