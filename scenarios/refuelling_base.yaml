@@ -17,6 +17,7 @@ tanker:
   altitude_ft: 25000
   heading_deg: 0
   mass_kg: 190000
+  mesh: ../assets/meshes/kc30a.glb   # its boom_pivot node places the boom pivot
   wake:
     table: ../assets/wake/kc30a_fl250_280kcas_190t.wake
     fade_distance_m: 50
@@ -31,6 +32,7 @@ ownship:
     dp_TB_m: [0, 0, 0]
     dv_TB_mps: [0, 0, 0]
 boom:
+  mesh: ../assets/meshes/arbs_boom.glb   # boom length and travel from its nodes; collision hulls
   model: analytical
   initial_state: latched
 forces:

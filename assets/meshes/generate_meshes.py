@@ -7,6 +7,10 @@ Python 3 standard library only. Run from anywhere:
     python3 assets/meshes/generate_meshes.py --out DIR  # writes them into DIR instead
     python3 assets/meshes/generate_meshes.py --uarrsi-dx 1.0 --only ownship --out DIR
                                                        # a variant ownship, UARRSI 1 m forward
+    python3 assets/meshes/generate_meshes.py --boom-extra-length 1.0 --only boom --out DIR
+                                                       # a variant boom, 1 m longer (18 m)
+    python3 assets/meshes/generate_meshes.py --uarrsi-dz 0.4 --only ownship --out DIR
+                                                       # a variant ownship, receptacle 0.4 m deep
     python3 assets/meshes/generate_meshes.py --print-nodes   # the node table of docs/meshes.md
 
 Every dimension below is in metres in the aircraft's BODY axes (x forward, y right, z down) from
@@ -227,7 +231,7 @@ E7A = {
 }
 
 
-def ownship(uarrsi_dx=0.0):
+def ownship(uarrsi_dx=0.0, uarrsi_dz=0.0):
     d = E7A
     half_w, half_h = d["fuselage_width"] / 2, d["fuselage_height"] / 2
     x_nose = d["nose_to_cg"]
@@ -279,7 +283,7 @@ def ownship(uarrsi_dx=0.0):
     u = d["uarrsi"]
     nodes = [
         ("cg", (0.0, 0.0, 0.0), None),
-        ("uarrsi", (u[0] + uarrsi_dx, u[1], u[2]), None),
+        ("uarrsi", (u[0] + uarrsi_dx, u[1], u[2] + uarrsi_dz), None),
         ("engine_left", (eng[0], -eng[1], eng[2]), None),
         ("engine_right", (eng[0], eng[1], eng[2]), None),
         ("nose", (x_nose, 0.0, 0.3), None),
@@ -365,8 +369,12 @@ BOOM = {
 }
 
 
-def boom():
-    d = BOOM
+def boom(extra_length=0.0):
+    # extra_length (variant): a telescope that much longer, so the full and retracted lengths
+    # both grow by it and the travel stays 6 m.
+    d = dict(BOOM)
+    d["length_full"] += extra_length
+    d["length_retracted"] += extra_length
     tube = Part("tube", "grey").add(*loft_x([
         (0.4, 0.0, 0.0, 0.2, 0.2),
         (0.0, 0.0, 0.0, d["tube_radius"], d["tube_radius"]),
@@ -507,6 +515,11 @@ def main(argv):
                     help="write only this asset (repeatable)")
     ap.add_argument("--uarrsi-dx", type=float, default=0.0,
                     help="move the ownship's uarrsi node forward by this many metres (variant)")
+    ap.add_argument("--uarrsi-dz", type=float, default=0.0,
+                    help="move the ownship's uarrsi node down (into the fuselage) by this many "
+                         "metres (variant: a recessed receptacle)")
+    ap.add_argument("--boom-extra-length", type=float, default=0.0,
+                    help="make the boom's telescope this many metres longer (variant)")
     ap.add_argument("--name", help="file name when writing a single asset")
     ap.add_argument("--print-nodes", action="store_true",
                     help="print every node in body axes (m) and exit")
@@ -514,7 +527,12 @@ def main(argv):
     which = args.only or sorted(ASSETS)
     for key in which:
         fname, build = ASSETS[key]
-        name, datum, parts, nodes = build(args.uarrsi_dx) if key == "ownship" else build()
+        if key == "ownship":
+            name, datum, parts, nodes = build(args.uarrsi_dx, args.uarrsi_dz)
+        elif key == "boom":
+            name, datum, parts, nodes = build(args.boom_extra_length)
+        else:
+            name, datum, parts, nodes = build()
         if args.print_nodes:
             for n, p, _ in nodes:
                 print(f"{key:8s} {n:16s} ({p[0]:+8.3f}, {p[1]:+8.3f}, {p[2]:+8.3f})")

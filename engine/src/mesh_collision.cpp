@@ -248,7 +248,24 @@ BoomStrikeMonitor::BoomStrikeMonitor(btCollisionWorld& world, const btCollisionO
       log_(log),
       params_(params),
       in_strike_(parts_.size(), false),
-      parked_(parts_.size(), false) {}
+      parked_(parts_.size(), false),
+      ignored_(parts_.size(), false) {}
+
+void BoomStrikeMonitor::update_ignore(std::size_t k) {
+  // setIgnoreCollisionCheck(.., true) appends to a list each time: call it on changes only.
+  const bool ignore = !active_ || parked_[k];
+  if (ignore != ignored_[k]) {
+    parts_[k].object->setIgnoreCollisionCheck(&ownship_, ignore);
+    ignored_[k] = ignore;
+  }
+}
+
+void BoomStrikeMonitor::set_active(bool active) {
+  active_ = active;
+  for (std::size_t k = 0; k < parts_.size(); ++k) {
+    update_ignore(k);
+  }
+}
 
 void BoomStrikeMonitor::after_substep(const SubstepContext& ctx) {
   // The manifolds were made by the collision detection at the start of this substep, from the
@@ -276,6 +293,9 @@ Vec3 point_velocity(const btCollisionObject& o, const btVector3& p_W) {
 
 void BoomStrikeMonitor::check(double t_s) {
   new_strike_ = false;
+  if (!active_) {
+    return;  // no pair was tested in this substep: the manifolds are stale
+  }
   const btVector3 p_local_uarrsi = to_bt(p_local_uarrsi_);
   std::vector<bool> now(parts_.size(), false);
   std::vector<BoomStrike> deepest(parts_.size());
@@ -345,9 +365,13 @@ void BoomStrikeMonitor::check(double t_s) {
     }
     in_strike_[k] = now[k];
   }
+  park_parts_in_receptacle();
+}
+
+void BoomStrikeMonitor::park_parts_in_receptacle() {
   // Park the parts that sit wholly in the receptacle: their next narrow phase (from the positions
   // as they are now, which the next substep's collision detection uses) is skipped.
-  const btVector3 p_W_uarrsi = ownship_.getWorldTransform() * p_local_uarrsi;
+  const btVector3 p_W_uarrsi = ownship_.getWorldTransform() * to_bt(p_local_uarrsi_);
   for (std::size_t k = 0; k < parts_.size(); ++k) {
     if (parts_[k].reach_m < 0.0) {
       continue;
@@ -355,10 +379,8 @@ void BoomStrikeMonitor::check(double t_s) {
     const btVector3 tip = parts_[k].object->getWorldTransform() * to_bt(parts_[k].p_local_tip);
     const bool inside =
         (tip - p_W_uarrsi).length() + parts_[k].reach_m <= params_.receptacle_radius_m;
-    if (inside != parked_[k]) {
-      parts_[k].object->setIgnoreCollisionCheck(&ownship_, inside);
-      parked_[k] = inside;
-    }
+    parked_[k] = inside;
+    update_ignore(k);
   }
 }
 

@@ -1,5 +1,7 @@
 #include "aar/simulation.hpp"
 
+#include <BulletDynamics/Dynamics/btDiscreteDynamicsWorld.h>
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -7,6 +9,8 @@
 
 #include "aar/aircraft_params.hpp"
 #include "aar/constant_load.hpp"
+#include "aar/mesh_asset.hpp"
+#include "aar/mesh_collision.hpp"
 #include "aar/ownship.hpp"
 #include "aar/pilot.hpp"
 #include "aar/tanker_path.hpp"
@@ -186,8 +190,22 @@ void Simulation::build_ownship() {
   TrimResult t = trim(aircraft, ts);
   const AircraftParams params =
       with_mass(aircraft, ts.mass_kg > 0 ? ts.mass_kg : aircraft.mass.mass_kg);
-  body_ = &world_->add_body(std::make_unique<RigidBody>(params.mass, t.body));
+  if (aircraft.mesh) {
+    // The ownship collides with its mesh's convex hulls (one per part) for boom-strike detection;
+    // its Bullet body lives in the principal frame P (rigid_body.hpp).
+    const Mat3 R_P_OB = principal_axes(params.mass.inertia_OB()).R_OB_P.transpose();
+    auto shape = make_hull_compound(*aircraft.mesh, {}, R_P_OB);
+    ownship_shape_ = shape.get();
+    body_ = &world_->add_body(std::make_unique<RigidBody>(params.mass, t.body, std::move(shape)),
+                              /*collides=*/true);
+    set_collision_group(world_->bullet(), body_->bullet(), kCollisionOwnship);
+  } else {
+    body_ = &world_->add_body(std::make_unique<RigidBody>(params.mass, t.body));
+  }
   ownship_ = std::make_unique<Ownship>(params, body_, &events_);
+  if (aircraft.mesh) {
+    ownship_mesh_file_ = aircraft.mesh->file;
+  }
   ownship_->v_W_wind_mps = fc.v_W_wind_mps;
 
   if (spec_.tanker && spec_.tanker->wake && spec_.forces.wake) {
@@ -225,15 +243,10 @@ void Simulation::build_ownship() {
     // constraint boom builds its bodies and joints around the ownship as it finds it).
     TimeSeries probe_series;
     EventLog probe_events;
-    PluginContext ctx{*world_,
-                      *body_,
-                      [this] { return tanker_now(); },
-                      probe_series,
-                      probe_events,
-                      spec_.document->root().map("boom"),
-                      std::filesystem::path(spec_.source_file).parent_path(),
-                      tanker_path_.get(),
-                      spec_.forces.boom};
+    PluginContext ctx = plugin_context(aircraft, probe_series, probe_events);
+    // The probe never steps: it needs no collision objects.
+    ctx.ownship_mesh = nullptr;
+    ctx.ownship_shape = nullptr;
     probe_boom_ = boom_library_->create(ctx);
     p_TB_contact_ = probe_boom_->contact_point_TB().value_or(default_contact_point_TB());
   } else {
@@ -298,15 +311,7 @@ void Simulation::build_ownship() {
   ownship_->schedule = control_schedule(spec_.events);
   if (probe_boom_) {
     probe_boom_.reset();
-    PluginContext ctx{*world_,
-                      *body_,
-                      [this] { return tanker_now(); },
-                      series_,
-                      events_,
-                      spec_.document->root().map("boom"),
-                      std::filesystem::path(spec_.source_file).parent_path(),
-                      tanker_path_.get(),
-                      spec_.forces.boom};
+    PluginContext ctx = plugin_context(aircraft, series_, events_);
     boom_ = boom_library_->create(ctx);
   }
   trim_summary_["alpha_rad"] = t.alpha_rad;
@@ -334,6 +339,32 @@ void Simulation::build_ownship() {
   if (boom_) {
     boom_->start(0.0);
   }
+}
+
+PluginContext Simulation::plugin_context(const AircraftParams& aircraft, TimeSeries& outputs,
+                                         EventLog& events) {
+  PluginContext ctx{*world_,
+                    *body_,
+                    [this] { return tanker_now(); },
+                    outputs,
+                    events,
+                    spec_.document->root().map("boom"),
+                    std::filesystem::path(spec_.source_file).parent_path(),
+                    tanker_path_.get(),
+                    spec_.forces.boom,
+                    aircraft.p_OB_uarrsi_m,
+                    aircraft.mesh
+                        ? mesh_node_source(aircraft.mesh->file, "uarrsi")
+                        : "the aircraft file " + aircraft.source_file + " (points.p_OB_uarrsi_m)",
+                    std::nullopt,
+                    "",
+                    aircraft.mesh.get(),
+                    ownship_shape_};
+  if (spec_.tanker && spec_.tanker->mesh) {
+    ctx.p_TB_boom_pivot_m = tanker_geometry(*spec_.tanker->mesh).p_TB_boom_pivot;
+    ctx.boom_pivot_source = mesh_node_source(spec_.tanker->mesh->file, "boom_pivot");
+  }
+  return ctx;
 }
 
 void Simulation::add_columns() {
@@ -430,11 +461,24 @@ void Simulation::write_summary(nlohmann::ordered_json& summary) const {
   if (spec_.tanker && spec_.tanker->wake) {
     assets["wake_table"] = spec_.tanker->wake->table_path;
   }
+  // Absolute paths, so that `boomsim replay RUN_DIR` finds the meshes from anywhere.
+  auto absolute = [](const std::string& p) {
+    return std::filesystem::absolute(p).lexically_normal().string();
+  };
+  if (spec_.tanker && spec_.tanker->mesh) {
+    assets["tanker_mesh"] = absolute(spec_.tanker->mesh->file);
+  }
+  if (ownship_mesh_file_) {
+    assets["ownship_mesh"] = absolute(*ownship_mesh_file_);
+  }
   if (!assets.empty()) {
     summary["assets"] = assets;
   }
   if (boom_) {
-    boom_->write_summary(summary);
+    boom_->write_summary(summary);  // adds assets.boom_mesh, boom_geometry
+    if (summary.contains("assets") && summary["assets"].contains("boom_mesh")) {
+      summary["assets"]["boom_mesh"] = absolute(summary["assets"]["boom_mesh"].get<std::string>());
+    }
   }
 }
 

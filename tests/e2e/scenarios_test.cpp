@@ -146,6 +146,9 @@ TEST(Scenarios, ApproachAndContactLatchesWithTheRamp) {
   EXPECT_NEAR(first_nonzero, 0.25, 0.05);
   EXPECT_DOUBLE_EQ(f.back(), 1.0);
   EXPECT_EQ(r.states.back(), "latched");
+  // The damped approach never puts the crown into the boom.
+  EXPECT_EQ(count_events(r.summary, "boom_strike"), 0);
+  EXPECT_TRUE(r.summary["boom_strike_detection"].get<bool>());
   // The wake came in: the downwash at the end is the contact value, ~4 m/s (within 25 %).
   EXPECT_NEAR(r.columns.at("v_OB_wake_z_mps").back(), 4.0, 1.0);
 }
@@ -157,6 +160,87 @@ TEST(Scenarios, LatchedHoldStaysLatchedForTenMinutes) {
   EXPECT_DOUBLE_EQ(r.summary["sim_time_s"].get<double>(), 600.0);
   EXPECT_LT(r.summary["surge_excursion_m"].get<double>(), 0.5);
   EXPECT_TRUE(r.summary["pilot_workload"].contains("throttle_rate_rms_per_s"));
+  // Ten minutes latched with the nozzle in the receptacle: no boom strike, detection on.
+  EXPECT_TRUE(r.summary["boom_strike_detection"].get<bool>());
+  EXPECT_EQ(r.summary["boom_strikes"].get<int>(), 0);
+  EXPECT_EQ(count_events(r.summary, "boom_strike"), 0);
+}
+
+TEST(Scenarios, ClimbingIntoTheBoomIsAStrikeOnNozzleTelescopeAndTube) {
+  TempDir tmp;
+  const RunOutput r = run("boom_strike.yaml", "", tmp, "o");
+  EXPECT_EQ(count_events(r.summary, "boom_strike", "nozzle"), 1);
+  EXPECT_EQ(count_events(r.summary, "boom_strike", "telescope"), 1);
+  EXPECT_EQ(count_events(r.summary, "boom_strike", "tube"), 1);
+  EXPECT_EQ(r.summary["boom_strikes"].get<int>(), 3);
+  EXPECT_EQ(count_events(r.summary, "contact"), 0);
+  EXPECT_EQ(count_events(r.summary, "disconnect"), 0);
+  // The boom hangs down and aft, so a rising crown meets the lowest part first.
+  double t_nozzle = -1, t_tube = -1;
+  for (const auto& e : r.summary["events"]) {
+    if (e["event"] != "boom_strike") continue;
+    const std::string d = e["details"];
+    EXPECT_NE(d.find("ownship_part=fuselage"), std::string::npos) << d;
+    // Away from the receptacle (radius 1 m), at a climb of well under 1 m/s relative.
+    const double r_uarrsi = std::stod(d.substr(d.find("uarrsi_distance_m=") + 18));
+    EXPECT_GT(r_uarrsi, 1.0) << d;
+    const double v_rel = std::stod(d.substr(d.find("relative_speed_mps=") + 19));
+    EXPECT_GT(v_rel, 0.1) << d;
+    EXPECT_LT(v_rel, 2.0) << d;
+    if (e["cause"] == "nozzle") t_nozzle = e["t_s"].get<double>();
+    if (e["cause"] == "tube") t_tube = e["t_s"].get<double>();
+  }
+  EXPECT_GT(t_nozzle, 0.0);
+  EXPECT_GT(t_tube, t_nozzle);
+}
+
+// A receptacle radius smaller than the depth the nozzle sits at in a recessed receptacle (the
+// variant mesh's UARRSI is 0.4 m inside the crown) makes the latched nozzle itself a strike: the
+// latch logic disconnects with cause boom_strike one substep later, in both boom models.
+TEST(Scenarios, AStrikeWhileLatchedDisconnectsInBothModels) {
+  TempDir tmp;
+  std::string aircraft = read_file(source_path("assets/aircraft/e7a.yaml"));
+  const std::string from = "mesh: ../meshes/e7a.glb";
+  aircraft.replace(
+      aircraft.find(from), from.size(),
+      "mesh: " + source_path("assets/meshes/variants/e7a_uarrsi_down_0p4m.glb").string());
+  write_file(tmp / "deep.yaml", aircraft);
+  for (const char* model : {"analytical", "constraint"}) {
+    const RunOutput r = run("refuelling_base.yaml",
+                            std::string("--boom ") + model +
+                                " --set simulation.duration_s=1 --set "
+                                "boom.strike.receptacle_radius_m=0.2 --set ownship.aircraft=" +
+                                (tmp / "deep.yaml").string(),
+                            tmp, model);
+    EXPECT_GE(count_events(r.summary, "boom_strike"), 1) << model;
+    EXPECT_EQ(count_events(r.summary, "disconnect", "boom_strike"), 1) << model;
+    EXPECT_EQ(r.summary["disconnects"]["boom_strike"].get<int>(), 1) << model;
+    EXPECT_EQ(r.states.back(), "disconnect") << model;
+  }
+}
+
+// summary.json names the meshes (absolute paths) and the boom geometry, for boomsim replay.
+TEST(Scenarios, SummaryNamesTheMeshesAndTheBoomGeometry) {
+  TempDir tmp;
+  const RunOutput r = run("refuelling_base.yaml", "--set simulation.duration_s=0.5", tmp, "o");
+  const auto& a = r.summary["assets"];
+  for (const char* k : {"tanker_mesh", "boom_mesh", "ownship_mesh"}) {
+    ASSERT_TRUE(a.contains(k)) << k;
+    const fs::path p = a[k].get<std::string>();
+    EXPECT_TRUE(p.is_absolute()) << p;
+    EXPECT_TRUE(fs::is_regular_file(p)) << p;
+  }
+  EXPECT_EQ(fs::path(a["boom_mesh"].get<std::string>()).filename(), "arbs_boom.glb");
+  const auto& g = r.summary["boom_geometry"];
+  EXPECT_NEAR(g["length_full_m"].get<double>(), 17.0, 1e-9);  // the mesh's nozzle node
+  EXPECT_NEAR(g["telescope_travel_m"].get<double>(), 6.0, 1e-9);
+  EXPECT_NEAR(g["nominal_elevation_rad"].get<double>(), 30.0 * M_PI / 180.0, 1e-12);
+  EXPECT_NEAR(g["pivot_TB_m"][0].get<double>(), -24.5, 1e-9);  // the tanker mesh's boom_pivot
+  // And replay reads them back.
+  const auto rep =
+      run_boomsim("replay " + (tmp / "o").string() + " --out " + (tmp / "replay.glb").string());
+  EXPECT_EQ(rep.exit_code, 0) << rep.output;
+  EXPECT_TRUE(fs::is_regular_file(tmp / "replay.glb"));
 }
 
 TEST(Scenarios, EnvelopeDisconnectNamesAnEnvelopeCause) {

@@ -162,6 +162,14 @@ class BoomStrikeMonitor : public StepObserver {
   void after_substep(const SubstepContext& ctx) override;
   /// Scans the current manifolds; `t_s` is the time of the state they were computed from.
   void check(double t_s);
+  /// Parks (or unparks) the parts with a reach_m from the positions as they are now; check() does
+  /// it at its end for parts that are Bullet bodies. Objects placed by hand at the start of a
+  /// substep call it after placing them, so that both sides are at the same instant.
+  void park_parts_in_receptacle();
+  /// Switches the boom-ownship narrow phase on or off for the coming substep (to check at a lower
+  /// rate than the physics: off, no pair is tested and check() does nothing). On by default.
+  void set_active(bool active);
+  bool active() const { return active_; }
 
   const std::vector<BoomStrike>& strikes() const { return strikes_; }
   bool striking() const;
@@ -181,6 +189,9 @@ class BoomStrikeMonitor : public StepObserver {
   BoomStrikeParams params_;
   std::vector<bool> in_strike_;
   std::vector<bool> parked_;
+  std::vector<bool> ignored_;  ///< the narrow-phase switch as set (setIgnoreCollisionCheck)
+  bool active_ = true;
+  void update_ignore(std::size_t k);
   std::vector<BoomStrike> strikes_;
   bool new_strike_ = false;
   long long receptacle_contacts_ = 0;

@@ -30,6 +30,9 @@
 
 namespace aar {
 
+struct MeshAsset;
+class MeshCompoundShape;
+
 /// What the engine gives a plugin when it creates it. Every reference outlives the plugin instance.
 struct PluginContext {
   World& world;                               ///< add actions/observers (later bodies, joints)
@@ -41,6 +44,18 @@ struct PluginContext {
   std::filesystem::path scenario_dir;         ///< for files named relative to the scenario
   const TankerPath* tanker_path = nullptr;    ///< the tanker's prescribed path (null: no tanker)
   bool loads_enabled = true;  ///< scenario forces.boom: false = compute, never apply
+
+  // Geometry the host already knows from the aircraft and tanker files and their meshes. A number
+  // the plugin's section gives as well must agree with it (agree_with_source in mesh_asset.hpp).
+  Vec3 p_OB_uarrsi_m = Vec3::Zero();        ///< the ownship's UARRSI from its CG [m], OB
+  std::string uarrsi_source{};              ///< where it comes from, for messages ("" = not known)
+  std::optional<Vec3> p_TB_boom_pivot_m{};  ///< the boom pivot from the tanker CG [m], TB, if known
+  std::string boom_pivot_source{};          ///< where it comes from, for messages
+  /// The ownship's mesh and the convex-hull compound its Bullet body collides with (both null
+  /// when its aircraft file names no mesh: then there is no boom-strike detection). The body is
+  /// in the collision group kCollisionOwnship (mesh_collision.hpp).
+  const MeshAsset* ownship_mesh = nullptr;
+  const MeshCompoundShape* ownship_shape = nullptr;
 };
 
 /// A created plugin. Its destructor must unregister everything it added to the World (actions,
@@ -85,7 +100,7 @@ class PluginInstance {
 
 }  // namespace aar
 
-inline constexpr int kAarPluginAbiVersion = 1;
+inline constexpr int kAarPluginAbiVersion = 2;  // 2: PluginContext carries host geometry
 
 extern "C" {
 /// The one symbol a plugin exports. `create` throws aar::InputError on a bad section.

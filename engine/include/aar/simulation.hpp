@@ -29,6 +29,8 @@ class WakeSampler;
 class WakeAction;
 class HoldPositionPilot;
 class ConstantLoad;
+class MeshCompoundShape;
+struct AircraftParams;
 
 class Simulation {
  public:
@@ -62,6 +64,10 @@ class Simulation {
   void add_columns();
   TankerState tanker_now() const;
   Vec3 contact_point_TB() const;
+  /// The boom plugin's context: the world, the ownship, the tanker, the boom section, and the
+  /// geometry the section must agree with (UARRSI, pivot) and the ownship's collision shape.
+  PluginContext plugin_context(const AircraftParams& aircraft, TimeSeries& outputs,
+                               EventLog& events);
 
   ScenarioSpec spec_;
   std::string boom_model_ = "none";
@@ -84,6 +90,8 @@ class Simulation {
   PluginLibrary::InstancePtr probe_boom_{nullptr, [](PluginInstance*) {}};
   nlohmann::ordered_json trim_summary_;
   Vec3 p_TB_contact_ = Vec3::Zero();
+  const MeshCompoundShape* ownship_shape_ = nullptr;  ///< owned by the ownship's RigidBody
+  std::optional<std::string> ownship_mesh_file_;
 };
 
 }  // namespace aar

@@ -1,6 +1,7 @@
 #include "aar/boom/boom_yaml.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 
 #include "aar/units.hpp"
@@ -15,9 +16,13 @@ const Range kNonNeg = Range::non_negative();
 
 }  // namespace
 
-BoomSpec read_boom_section(const YamlMap& s) {
+BoomSpec read_boom_section(const YamlMap& s, const HostGeometry& host) {
   BoomSpec spec;
   BoomParams& p = spec.params;
+  if (s.has("mesh")) {
+    spec.mesh = std::make_shared<const MeshAsset>(
+        load_mesh_at_key(s, "mesh", "pivot", boom_required_nodes()));
+  }
   const std::string model = s.choice("model", {"none", "analytical", "constraint"});
   spec.model = model == "none"         ? BoomModel::kNone
                : model == "constraint" ? BoomModel::kConstraint
@@ -35,20 +40,59 @@ BoomSpec read_boom_section(const YamlMap& s) {
   p.M_rmpinit = s.number_or("M_rmpinit", p.M_rmpinit, Range::closed(0, 1));
   p.t_rmp = s.number_or("t_rmp_s", p.t_rmp, kNonNeg);
 
-  if (auto g = s.optional_map("geometry")) {
-    BoomGeometry& q = p.geometry;
-    q.p_TB_pivot_m = g->vec3_or("pivot_TB_m", q.p_TB_pivot_m);
-    q.nominal_elevation_rad = deg_to_rad(g->number_or(
-        "nominal_elevation_deg", rad_to_deg(q.nominal_elevation_rad), Range::open_closed(-80, 80)));
-    q.nominal_azimuth_rad = deg_to_rad(g->number_or(
-        "nominal_azimuth_deg", rad_to_deg(q.nominal_azimuth_rad), Range::closed(-80, 80)));
-    q.full_length_m = g->number_or("full_length_m", q.full_length_m, Range::positive());
-    q.telescope_travel_m =
-        g->number_or("telescope_travel_m", q.telescope_travel_m, Range::positive());
-    q.nominal_x_m = g->number_or("nominal_x_m", q.nominal_x_m, kNonNeg);
-    q.theta_B_rad =
-        deg_to_rad(g->number_or("theta_B_deg", rad_to_deg(q.theta_B_rad), Range::closed(-90, 90)));
-    q.p_OB_uarrsi_m = g->vec3_or("uarrsi_OB_m", q.p_OB_uarrsi_m);
+  BoomGeometry& geo = p.geometry;
+  // The mesh and the host win; a key that repeats one must agree with it.
+  auto vec_from = [](const std::optional<YamlMap>& g, const std::string& key,
+                     const std::optional<Vec3>& host_value, const std::string& source,
+                     Vec3 fallback) {
+    const bool written = g && g->has(key);
+    if (host_value) {
+      return agree_with_source(*host_value,
+                               written ? std::optional<Vec3>(g->vec3(key)) : std::nullopt,
+                               written ? g->location_of(key) : SourceLocation{},
+                               written ? g->key_path(key) : key, source);
+    }
+    return written ? g->vec3(key) : fallback;
+  };
+  const std::optional<YamlMap> g = s.optional_map("geometry");
+  geo.p_TB_pivot_m =
+      vec_from(g, "pivot_TB_m", host.p_TB_pivot_m, host.pivot_source, geo.p_TB_pivot_m);
+  geo.p_OB_uarrsi_m =
+      vec_from(g, "uarrsi_OB_m", host.p_OB_uarrsi_m, host.uarrsi_source, geo.p_OB_uarrsi_m);
+  if (spec.mesh) {
+    const BoomMeshGeometry m = boom_geometry(*spec.mesh);
+    auto from_mesh = [&](const std::string& key, double mesh_value, const std::string& node) {
+      const bool written = g && g->has(key);
+      return agree_with_mesh(
+          mesh_value,
+          written ? std::optional<double>(g->number(key, Range::positive())) : std::nullopt,
+          written ? g->location_of(key) : SourceLocation{}, written ? g->key_path(key) : key,
+          spec.mesh->file, node);
+    };
+    geo.full_length_m = from_mesh("full_length_m", m.length_full_m, "nozzle");
+    if (std::isfinite(m.telescope_travel_m)) {
+      geo.telescope_travel_m =
+          from_mesh("telescope_travel_m", m.telescope_travel_m, "nozzle_retracted");
+    }
+  }
+  if (g) {
+    geo.nominal_elevation_rad =
+        deg_to_rad(g->number_or("nominal_elevation_deg", rad_to_deg(geo.nominal_elevation_rad),
+                                Range::open_closed(-80, 80)));
+    geo.nominal_azimuth_rad = deg_to_rad(g->number_or(
+        "nominal_azimuth_deg", rad_to_deg(geo.nominal_azimuth_rad), Range::closed(-80, 80)));
+    // (With a mesh these were read above for the agreement check, unless the mesh has no
+    // `nozzle_retracted` node, when the travel is the key's or the default.)
+    if (!spec.mesh) {
+      geo.full_length_m = g->number_or("full_length_m", geo.full_length_m, Range::positive());
+    }
+    if (!spec.mesh || !std::isfinite(boom_geometry(*spec.mesh).telescope_travel_m)) {
+      geo.telescope_travel_m =
+          g->number_or("telescope_travel_m", geo.telescope_travel_m, Range::positive());
+    }
+    geo.nominal_x_m = g->number_or("nominal_x_m", geo.nominal_x_m, kNonNeg);
+    geo.theta_B_rad = deg_to_rad(
+        g->number_or("theta_B_deg", rad_to_deg(geo.theta_B_rad), Range::closed(-90, 90)));
     g->finish({"pivot_TB_m", "nominal_elevation_deg", "nominal_azimuth_deg", "full_length_m",
                "telescope_travel_m", "nominal_x_m", "theta_B_deg", "uarrsi_OB_m"});
   }
@@ -110,6 +154,17 @@ BoomSpec read_boom_section(const YamlMap& s) {
     c->finish({"tube_mass_kg", "telescope_mass_kg", "tube_length_m", "telescope_length_m",
                "radius_m", "hold_omega_n_radps", "hold_zeta", "uarrsi_erp"});
   }
+  if (auto st = s.optional_map("strike")) {
+    if (!spec.mesh) {
+      throw s.error("strike", "a strike map without a boom mesh",
+                    "a `mesh:` key too (strikes are found with the mesh's collision hulls)");
+    }
+    spec.strike_receptacle_radius_m = st->number_or(
+        "receptacle_radius_m", spec.strike_receptacle_radius_m, Range::open_closed(0, 10));
+    spec.strike_check_rate_hz =
+        st->number_or("check_rate_hz", spec.strike_check_rate_hz, Range::open_closed(0, 10000));
+    st->finish({"receptacle_radius_m", "check_rate_hz"});
+  }
   if (s.has("disconnect_at_s")) {
     spec.disconnect_at_s = s.numbers("disconnect_at_s", -1, kNonNeg);
     if (!std::is_sorted(spec.disconnect_at_s.begin(), spec.disconnect_at_s.end())) {
@@ -119,7 +174,7 @@ BoomSpec read_boom_section(const YamlMap& s) {
   s.finish({"model", "initial_state", "K_rtheta_Nm_per_rad", "B_rtheta_Nms_per_rad",
             "K_rpsi_Nm_per_rad", "B_rpsi_Nms_per_rad", "K_x_N_per_m", "B_x_Ns_per_m", "F_rmpinit",
             "M_rmpinit", "t_rmp_s", "geometry", "envelope", "latch", "options", "constraint",
-            "disconnect_at_s"});
+            "disconnect_at_s", "mesh", "strike"});
   const std::string err = validation_error(p);
   if (!err.empty()) throw s.error_here("invalid boom parameters: " + err);
   if (spec.model == BoomModel::kConstraint) {

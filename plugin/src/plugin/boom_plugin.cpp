@@ -8,6 +8,8 @@
 //                      the analytical law (analytical_law.hpp), with the analytical model evaluated
 //                      every substep on its state as a shadow (paper form and exact mapping).
 // docs/boom-model.md lists the keys and columns; docs/constraint-boom.md the constraint side.
+#include <BulletDynamics/Dynamics/btRigidBody.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -25,8 +27,11 @@
 
 #include "aar/boom/analytical_boom_action.hpp"
 #include "aar/boom/analytical_law.hpp"
+#include "aar/boom/boom_collision.hpp"
 #include "aar/boom/boom_yaml.hpp"
 #include "aar/boom/constraint_boom.hpp"
+#include "aar/boom_pose.hpp"
+#include "aar/bullet_conversions.hpp"
 #include "aar/plugin_api.hpp"
 #include "aar/units.hpp"
 
@@ -91,13 +96,42 @@ struct ConstraintRecord {
   LatchPhase phase = LatchPhase::kFree;
 };
 
+/// What the host knows of the geometry (the boom section must agree with it).
+aar::boom::HostGeometry host_geometry(const aar::PluginContext& ctx) {
+  aar::boom::HostGeometry h;
+  if (!ctx.uarrsi_source.empty()) {
+    h.p_OB_uarrsi_m = ctx.p_OB_uarrsi_m;
+    h.uarrsi_source = ctx.uarrsi_source;
+  }
+  h.p_TB_pivot_m = ctx.p_TB_boom_pivot_m;
+  h.pivot_source = ctx.boom_pivot_source;
+  return h;
+}
+
+/// Places the boom's collision objects at the start of every substep, after the boom model has
+/// run (registered after it), from the pose the model gives.
+class BoomCollisionAction final : public aar::Action {
+ public:
+  BoomCollisionAction(aar::boom::BoomCollision* c, std::function<aar::boom::BoomPoseW()> pose)
+      : c_(c), pose_(std::move(pose)) {}
+  void apply(const aar::SubstepContext& ctx) override {
+    (void)ctx;
+    c_->place(pose_());
+  }
+  std::string_view name() const override { return "boom_collision"; }
+
+ private:
+  aar::boom::BoomCollision* c_;
+  std::function<aar::boom::BoomPoseW()> pose_;
+};
+
 class BoomPlugin final : public aar::PluginInstance, public aar::StepObserver {
  public:
   explicit BoomPlugin(aar::PluginContext& ctx)
       : world_(ctx.world),
         ownship_(ctx.ownship),
         events_(ctx.events),
-        spec_(aar::boom::read_boom_section(ctx.section)),
+        spec_(aar::boom::read_boom_section(ctx.section, host_geometry(ctx))),
         params_(spec_.params),
         loads_enabled_(ctx.loads_enabled) {
     if (spec_.model == BoomModel::kConstraint) {
@@ -113,10 +147,12 @@ class BoomPlugin final : public aar::PluginInstance, public aar::StepObserver {
       action_->add_columns(ctx.outputs);
       if (spec_.initial == aar::boom::InitialLatch::kLatched) latch_count_ = 1;
     }
+    build_collision(ctx);
     world_.add_observer(this);
   }
   ~BoomPlugin() override {
     world_.remove_observer(this);
+    if (collision_action_) world_.remove_action(collision_action_.get());
     if (action_) world_.remove_action(action_.get());
     // ConstraintBoom unregisters itself and removes its bodies in its destructor.
   }
@@ -170,6 +206,22 @@ class BoomPlugin final : public aar::PluginInstance, public aar::StepObserver {
     nlohmann::ordered_json d = nlohmann::ordered_json::object();
     for (const auto& [cause, n] : disconnects_) d[cause] = n;
     summary["disconnects"] = d;
+    summary["boom_strike_detection"] = static_cast<bool>(collision_);
+    summary["boom_strikes"] = collision_ ? collision_->strikes().size() : 0;
+    if (collision_) {
+      summary["boom_receptacle_contacts"] = collision_->monitor().receptacle_contacts();
+    }
+    const aar::boom::BoomGeometry& g = params_.geometry;
+    summary["boom_geometry"] = {
+        {"nominal_elevation_rad", g.nominal_elevation_rad},
+        {"nominal_azimuth_rad", g.nominal_azimuth_rad},
+        {"length_full_m", g.full_length_m},
+        {"nominal_retraction_m", g.nominal_x_m},
+        {"telescope_travel_m", g.telescope_travel_m},
+        {"pivot_TB_m", {g.p_TB_pivot_m.x(), g.p_TB_pivot_m.y(), g.p_TB_pivot_m.z()}}};
+    if (spec_.mesh) {
+      summary["assets"]["boom_mesh"] = spec_.mesh->file;
+    }
     if (spec_.model == BoomModel::kConstraint) {
       summary["boom_joint_vs_shadow_exact_rms_rel"] = exact_rms_.to_json();
       summary["boom_joint_vs_shadow_paper_rms_rel"] = paper_rms_.to_json();
@@ -181,12 +233,65 @@ class BoomPlugin final : public aar::PluginInstance, public aar::StepObserver {
   // its own substep callback).
   void after_substep(const aar::SubstepContext& ctx) override {
     if (!action_) return;
+    // ctx.t_s is the end of the substep; the contacts are of its start state. The latch logic
+    // sees a strike at the next substep.
+    if (collision_ && collision_->check(ctx.t_s - ctx.dt_s)) action_->report_boom_strike();
     const aar::boom::BoomStep& s = action_->last();
     if (s.transition) count_transition(*s.transition);
     if (s.phase == LatchPhase::kLatched) time_latched_s_ += ctx.dt_s;
   }
 
  private:
+  /// The boom's collision objects and strike monitor, when both the boom and the ownship have a
+  /// mesh (else no strike detection; summary.json says so).
+  void build_collision(aar::PluginContext& ctx) {
+    if (!spec_.mesh || ctx.ownship_shape == nullptr) return;
+    aar::BoomStrikeParams sp;
+    sp.receptacle_radius_m = spec_.strike_receptacle_radius_m;
+    // One check in every n substeps (at least every substep).
+    const double per_check = 1.0 / (spec_.strike_check_rate_hz * world_.fixed_dt_s());
+    const int n = std::max(1, static_cast<int>(std::lround(per_check)));
+    collision_ = std::make_unique<aar::boom::BoomCollision>(
+        world_, *spec_.mesh, ownship_, *ctx.ownship_shape, params_.geometry.p_OB_uarrsi_m, &events_,
+        sp, n);
+    std::function<aar::boom::BoomPoseW()> pose;
+    if (action_) {
+      // The analytical boom: its coordinates (at the UARRSI when latched, else nominal) on the
+      // tanker as it is now.
+      pose = [this, tanker = ctx.tanker_state] {
+        const aar::TankerState T = tanker();
+        const aar::boom::BoomCoordinates& q = action_->last().coordinates;
+        aar::boom::BoomPoseW p;
+        p.R_W_BB = T.R_W_TB * aar::R_TB_BB(q.elevation_rad, q.azimuth_rad);
+        p.p_W_pivot_m = T.p_W_point(params_.geometry.p_TB_pivot_m);
+        p.x_m = q.x_m;
+        // Carried by the tanker (the boom's own angular rates are left out: at most a few
+        // hundredths of a rad/s, against the tanker's speed they change nothing that matters).
+        p.v_W_pivot_mps = T.v_W_point(params_.geometry.p_TB_pivot_m);
+        p.w_W_radps = T.R_W_TB * T.w_TB_radps;
+        p.x_dot_mps = q.x_dot_mps;
+        return p;
+      };
+    } else {
+      pose = [this] {
+        const btRigidBody& tube = boom_->tube_body();
+        const btRigidBody& tel = boom_->telescope_body();
+        const aar::boom::BoomBodyParams& b = boom_->params().bodies;
+        aar::boom::BoomBodiesW w;
+        w.R_W_BM = aar::to_eigen_matrix(tube.getWorldTransform().getBasis());
+        w.p_W_tube_cg = aar::to_eigen(tube.getWorldTransform().getOrigin());
+        w.v_W_tube_cg = aar::to_eigen(tube.getLinearVelocity());
+        w.w_W_tube = aar::to_eigen(tube.getAngularVelocity());
+        w.p_W_telescope_cg = aar::to_eigen(tel.getWorldTransform().getOrigin());
+        w.v_W_telescope_cg = aar::to_eigen(tel.getLinearVelocity());
+        return aar::boom::pose_from_bodies(w, b.tube_length_m, b.telescope_length_m,
+                                           boom_->params().geometry.length_full_m);
+      };
+    }
+    collision_action_ = std::make_unique<BoomCollisionAction>(collision_.get(), std::move(pose));
+    world_.add_action(collision_action_.get());
+  }
+
   void count_transition(const aar::boom::LatchTransition& tr) {
     if (tr.to == LatchPhase::kLatched) ++latch_count_;
     if (tr.to == LatchPhase::kDisconnect) ++disconnects_[std::string(cause_name(tr.cause))];
@@ -252,6 +357,8 @@ class BoomPlugin final : public aar::PluginInstance, public aar::StepObserver {
     // latch, for which the ramp is 0.
     const double t_end = world_.time_s();
     const bool latched = latch_.phase == LatchPhase::kLatched;
+    // 0. Boom strikes in the contacts of this substep (of its start state).
+    const bool strike = collision_ && collision_->check(s.t_start_s);
     // 1. Record this substep: the driving loads (the joint) and the shadow on the same state.
     ConstraintRecord r;
     r.phase = latch_.phase;
@@ -301,6 +408,7 @@ class BoomPlugin final : public aar::PluginInstance, public aar::StepObserver {
     in.length_m = q_env.length_m;
     in.nozzle_load_N = r.F_OB_boom_N.norm();
     in.disconnect_command = cmd;
+    in.boom_strike = strike;
     const LatchPhase from = latch_.phase;
     const auto tr = aar::boom::advance_latch(params_.latch, params_.envelope, &latch_, in);
     if (tr) {
@@ -375,6 +483,8 @@ class BoomPlugin final : public aar::PluginInstance, public aar::StepObserver {
   bool loads_enabled_ = true;
   std::unique_ptr<aar::boom::AnalyticalBoomAction> action_;  ///< none / analytical
   std::unique_ptr<aar::boom::ConstraintBoom> boom_;          ///< constraint
+  std::unique_ptr<aar::boom::BoomCollision> collision_;      ///< strike detection (meshes)
+  std::unique_ptr<BoomCollisionAction> collision_action_;
   aar::boom::JointState nominal_;
   aar::boom::LatchState latch_;
   ConstraintRecord rec_;

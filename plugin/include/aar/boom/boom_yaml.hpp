@@ -3,9 +3,13 @@
 /// Strict reading of a scenario's `boom:` section into BoomParams (engine-facing: uses
 /// aar/yaml_reader.hpp). Every key, unit and default is listed in docs/boom-model.md.
 
+#include <memory>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "aar/boom/boom_params.hpp"
+#include "aar/mesh_asset.hpp"
 #include "aar/yaml_reader.hpp"
 
 namespace aar::boom {
@@ -40,10 +44,33 @@ struct BoomSpec {
   ConstraintBodySpec constraint;
   InitialLatch initial = InitialLatch::kFree;
   std::vector<double> disconnect_at_s;  ///< scripted disconnect commands [s], ascending
+  /// The boom's mesh (`mesh:`), null without one: then its length and telescope travel come from
+  /// its nodes `nozzle` and `nozzle_retracted`, and its parts give the collision hulls of the
+  /// boom-strike detection.
+  std::shared_ptr<const MeshAsset> mesh;
+  /// Boom-strike detection (`strike:`; with a boom mesh and an ownship mesh only): contacts within
+  /// this distance of the UARRSI are the receptacle [m], > 0 ...
+  double strike_receptacle_radius_m = 1.0;
+  /// ... and the rate of the check [Hz], (0, physics rate]: the narrow phase runs in one substep
+  /// out of round(physics rate / this). 60 Hz at 240 Hz physics: every 4th substep.
+  double strike_check_rate_hz = 60.0;
+};
+
+/// Geometry the host already knows (the ownship's aircraft file or mesh, the tanker's mesh), with
+/// where it comes from. The boom section may repeat it only if it agrees within 1 mm.
+struct HostGeometry {
+  std::optional<Vec3> p_OB_uarrsi_m;  ///< the ownship's UARRSI [m], OB
+  std::string uarrsi_source;          ///< e.g. "the mesh e7a.glb node 'uarrsi'"
+  std::optional<Vec3> p_TB_pivot_m;   ///< the boom pivot [m], TB
+  std::string pivot_source;
 };
 
 /// Reads `section` (the mapping under `boom:`), refuses unknown keys and invalid values with an
-/// aar::InputError naming file, line, key, found and expected.
-BoomSpec read_boom_section(const YamlMap& section);
+/// aar::InputError naming file, line, key, found and expected. Geometry precedence: the mesh and
+/// the host give the boom length, travel, pivot and UARRSI; `geometry.full_length_m`,
+/// `telescope_travel_m`, `pivot_TB_m` and `uarrsi_OB_m` may be written too but must agree with
+/// them (else the run is refused with both values); without a mesh or host value the key (or its
+/// default) is used.
+BoomSpec read_boom_section(const YamlMap& section, const HostGeometry& host = {});
 
 }  // namespace aar::boom

@@ -1,0 +1,85 @@
+#pragma once
+/// @file boom_collision.hpp
+/// The boom's collision objects and boom-strike detection in a run, for either boom model.
+///
+/// Three Bullet collision objects carry the convex hulls of the boom mesh's parts
+/// (make_hull_compound): the fixed tube (`tube`, `ruddevator_*`), the telescope (`telescope`) and
+/// the nozzle head (`nozzle*`, its own object so that the strike monitor can park it while it sits
+/// in the receptacle). They are not bodies: they follow the boom's pose, which the boom model
+/// gives at the start of every substep (the analytical model from its coordinates, the constraint
+/// model from its Bullet bodies), so that Bullet's collision detection in that substep sees the
+/// boom and the ownship at the same instant. They carry CF_NO_CONTACT_RESPONSE (contacts are
+/// detected, never resolved: a strike disconnects, it does not bounce) and the boom collision
+/// groups (never the tanker nor each other). A BoomStrikeMonitor reads the contacts after every
+/// checked substep; `check` reports whether a strike began. The check may run in one substep out
+/// of n (the `strike.check_rate_hz` of the boom section): between checks the boom-ownship pairs
+/// are switched off in the narrow phase, which is then the only cost that matters.
+
+#include <memory>
+#include <vector>
+
+#include "aar/events.hpp"
+#include "aar/frames.hpp"
+#include "aar/mesh_asset.hpp"
+#include "aar/mesh_collision.hpp"
+#include "aar/rigid_body.hpp"
+#include "aar/world.hpp"
+
+namespace aar::boom {
+
+/// The boom's pose: the BB frame (mesh_asset.hpp / boom_pose.hpp) in W and the retraction.
+struct BoomPoseW {
+  Mat3 R_W_BB = Mat3::Identity();     ///< boom axes BB in W
+  Vec3 p_W_pivot_m = Vec3::Zero();    ///< the pivot [m], W
+  double x_m = 0.0;                   ///< telescope retraction from full extension [m], + in
+  Vec3 v_W_pivot_mps = Vec3::Zero();  ///< velocity of the pivot [m/s], W
+  Vec3 w_W_radps = Vec3::Zero();      ///< angular velocity of BB [rad/s], W
+  double x_dot_mps = 0.0;             ///< retraction rate [m/s]
+};
+
+class BoomCollision {
+ public:
+  /// `boom_mesh`: the boom's parts (BB axes from the pivot, at full extension). `ownship` must
+  /// already collide with `ownship_shape` in the group kCollisionOwnship. `p_OB_uarrsi_m`: the
+  /// receptacle from the ownship's CG. Strikes go to `log`. Adds the three objects to `world`.
+  /// `check_every_n_substeps` >= 1: the narrow phase runs (and strikes are looked for) in one
+  /// substep out of n, the first included.
+  BoomCollision(World& world, const MeshAsset& boom_mesh, const RigidBody& ownship,
+                const MeshCompoundShape& ownship_shape, const Vec3& p_OB_uarrsi_m, EventLog* log,
+                const BoomStrikeParams& params = {}, int check_every_n_substeps = 1);
+  ~BoomCollision();
+  BoomCollision(const BoomCollision&) = delete;
+  BoomCollision& operator=(const BoomCollision&) = delete;
+
+  /// Puts the boom's objects at `pose` (call at the start of a substep, from an action), with the
+  /// pose's velocities (for the strike's relative speed).
+  void place(const BoomPoseW& pose);
+  /// Scans the contacts of the substep that started at t_start_s; true if a strike began in it.
+  bool check(double t_start_s);
+
+  const std::vector<BoomStrike>& strikes() const { return monitor_->strikes(); }
+  const BoomStrikeMonitor& monitor() const { return *monitor_; }
+
+ private:
+  World& world_;
+  std::unique_ptr<MeshCompoundShape> tube_shape_, telescope_shape_, nozzle_shape_;
+  std::unique_ptr<btCollisionObject> tube_, telescope_, nozzle_;
+  std::unique_ptr<BoomStrikeMonitor> monitor_;
+  int check_every_ = 1;
+  long long placements_ = 0;
+};
+
+/// The BB pose of the constraint boom from its tube body's transform (origin at the tube's CG,
+/// axes BM, tube_length_m from the pivot) and its telescope body's (CG telescope_length_m / 2
+/// short of the nozzle), with the full length L_full_m. R_BM_BB = Rz(pi): BM's x points from the
+/// pivot to the nozzle, BB's x forward (constraint_geometry.hpp, boom_pose.hpp).
+/// Velocities from the bodies' CG velocities and the tube's angular velocity (all W).
+struct BoomBodiesW {
+  Mat3 R_W_BM = Mat3::Identity();
+  Vec3 p_W_tube_cg = Vec3::Zero(), v_W_tube_cg = Vec3::Zero(), w_W_tube = Vec3::Zero();
+  Vec3 p_W_telescope_cg = Vec3::Zero(), v_W_telescope_cg = Vec3::Zero();
+};
+BoomPoseW pose_from_bodies(const BoomBodiesW& b, double tube_length_m, double telescope_length_m,
+                           double L_full_m);
+
+}  // namespace aar::boom
