@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "aar/output_dir.hpp"
+#include "aar/output_file.hpp"
 #include "aar/simulation.hpp"
 #include "aar/timeseries.hpp"
 #include "aar/world.hpp"
@@ -28,22 +29,29 @@ class Recorder final : public StepObserver {
   void after_substep(const SubstepContext& ctx) override {
     const std::int64_t done = ctx.index + 1;
     if (done >= next_) {
+      const auto t0 = Clock::now();
       ts_->sample();
+      sample_s_ += std::chrono::duration<double>(Clock::now() - t0).count();
       ++k_;
       next_ = static_cast<std::int64_t>(std::ceil(static_cast<double>(k_) * ratio_ - 1e-9));
     }
   }
   void start() {
+    const auto t0 = Clock::now();
     ts_->sample();  // the initial state, t = 0
+    sample_s_ = std::chrono::duration<double>(Clock::now() - t0).count();
     k_ = 1;
     next_ = static_cast<std::int64_t>(std::ceil(ratio_ - 1e-9));
   }
+  /// Wall time spent sampling the columns and formatting and streaming the rows.
+  double sample_s() const { return sample_s_; }
 
  private:
   TimeSeries* ts_;
   double ratio_;
   std::int64_t k_ = 0;
   std::int64_t next_ = 0;
+  double sample_s_ = 0.0;
 };
 
 // Wall time between consecutive post-ticks: the full cost of one substep (actions, integration,
@@ -86,16 +94,9 @@ nlohmann::ordered_json max_abs_of(const TimeSeries& ts) {
     if (name == "t_s" || name == "state") {
       continue;
     }
-    double mx = 0.0;
-    bool any = false;
-    for (double v : ts.values(static_cast<int>(c))) {
-      if (std::isfinite(v)) {
-        mx = std::max(mx, std::abs(v));
-        any = true;
-      }
-    }
-    if (any) {
-      m[name] = mx;
+    const TimeSeries::ColumnStats& st = ts.stats(static_cast<int>(c));
+    if (st.any_finite) {
+      m[name] = st.max_abs;
     }
   }
   return m;
@@ -106,10 +107,10 @@ nlohmann::ordered_json max_abs_of(const TimeSeries& ts) {
 void outcome_summary(const TimeSeries& ts, const EventLog& ev, nlohmann::ordered_json& summary) {
   const int dx = ts.index_of("dp_TB_uarrsi_x_m");
   if (dx >= 0) {
-    const auto& v = ts.values(dx);
-    const auto [mn, mx] = std::minmax_element(v.begin(), v.end());
-    summary["surge_excursion_m"] = v.empty() ? 0.0 : std::max(std::abs(*mn), std::abs(*mx));
-    summary["surge_range_m"] = v.empty() ? 0.0 : *mx - *mn;
+    const TimeSeries::ColumnStats& st = ts.stats(dx);
+    const bool any = ts.rows() > 0 && !std::isnan(st.min);
+    summary["surge_excursion_m"] = any ? std::max(std::abs(st.min), std::abs(st.max)) : 0.0;
+    summary["surge_range_m"] = any ? st.max - st.min : 0.0;
   }
   nlohmann::ordered_json first_disconnect = nullptr;
   for (const auto& e : ev.events()) {
@@ -132,6 +133,9 @@ RunResult run_scenario(const ScenarioSpec& spec, const RunOptions& options) {
   // Build (and so validate) everything before the output folder exists.
   Simulation sim(spec);
   OutputDir out(options.out_dir);
+  // The rows go to the staging folder as they are sampled: nothing of the history is kept.
+  OutputFile csv(out.file("timeseries.csv"));
+  sim.series().stream_to(&csv);
   World& world = sim.world();
   Recorder recorder(&sim.series(), spec.simulation.physics_rate_hz, spec.simulation.output_rate_hz);
   world.add_observer(&recorder);
@@ -183,7 +187,8 @@ RunResult run_scenario(const ScenarioSpec& spec, const RunOptions& options) {
   r.substep_us_p99 = timer.percentile(0.99);
 
   const auto t_write = Clock::now();
-  write_text_file(out.file("timeseries.csv"), sim.series().to_csv());
+  sim.series().finish_stream();
+  csv.close();
   write_text_file(out.file("events.csv"), sim.events().to_csv());
   nlohmann::ordered_json summary;
   summary["scenario"] = spec.name;
@@ -212,7 +217,13 @@ RunResult run_scenario(const ScenarioSpec& spec, const RunOptions& options) {
   summary["max_abs"] = max_abs_of(sim.series());
   r.peak_rss_mb = peak_rss_mb();
   summary["peak_rss_mb"] = r.peak_rss_mb;
-  summary["output_write_s"] = std::chrono::duration<double>(Clock::now() - t_write).count();
+  const double after_s = std::chrono::duration<double>(Clock::now() - t_write).count();
+  // All the output costs: sampling, formatting and streaming the rows during the run, then the
+  // rest of the files; and their share of the whole run (start-up, stepping, writing).
+  r.output_s = recorder.sample_s() + after_s;
+  summary["output_write_s"] = r.output_s;
+  summary["output_sample_s"] = recorder.sample_s();
+  summary["output_fraction"] = r.output_s / (r.startup_s + r.wall_time_s + after_s);
   write_text_file(out.file("summary.json"), summary.dump(2) + "\n");
   out.commit();
   return r;

@@ -28,6 +28,9 @@ struct RunResult {
   double substep_us_median = 0.0;  ///< with RunOptions::time_substeps
   double substep_us_p99 = 0.0;
   double peak_rss_mb = 0.0;  ///< the process's peak resident memory
+  /// Wall time spent on outputs: sampling, formatting and streaming the rows during the run
+  /// (also part of wall_time_s), and writing the other files after it.
+  double output_s = 0.0;
 };
 
 /// Thrown when RunOptions::interrupt was set; nothing is left in the output folder.

@@ -3,39 +3,84 @@
 /// The recorded time history: named columns (each name carries its unit, e.g. `p_W_x_m`), one row
 /// per output sample. Numbers are written in the shortest form that reads back to the same double,
 /// so the same run gives the same bytes.
+///
+/// Two ways to record: by default every row is kept in memory (values(), to_csv()); a run instead
+/// streams each row as CSV text to a file as it is sampled (stream_to()), so that the history never
+/// has to be held, and keeps only running statistics of each column (stats()). Both give the same
+/// CSV bytes.
 
+#include <cstdint>
 #include <functional>
+#include <limits>
 #include <string>
 #include <vector>
 
 namespace aar {
 
+class OutputFile;
+
 class TimeSeries {
  public:
+  /// Running statistics of a numeric column over every sample so far (kept in both modes).
+  struct ColumnStats {
+    double min = std::numeric_limits<double>::quiet_NaN();  ///< smallest value (NaNs skipped)
+    double max = std::numeric_limits<double>::quiet_NaN();  ///< largest value (NaNs skipped)
+    double max_abs = 0.0;     ///< largest |value| over the finite values, 0 if none
+    bool any_finite = false;  ///< whether any sample was finite
+  };
+
   /// A numeric column, sampled by calling `source` at each output sample.
   void add_column(std::string name, std::function<double()> source);
   /// A text column (e.g. the latch state), sampled likewise.
   void add_text_column(std::string name, std::function<std::string()> source);
-  /// Samples every column now and appends a row.
+  /// From now on, writes the CSV text (the header, then every row as it is sampled) to `sink`
+  /// instead of keeping the rows in memory. Before the first sample; `sink` must outlive the
+  /// series or the call to finish_stream(), which writes out what is still buffered.
+  void stream_to(OutputFile* sink);
+  /// Writes the rows still buffered to the sink of stream_to() (nothing without one).
+  void finish_stream();
+  /// Samples every column now and records (or streams) a row.
   void sample();
 
   std::size_t rows() const { return rows_; }
   const std::vector<std::string>& names() const { return names_; }
   /// Index of a column by name, or -1.
   int index_of(const std::string& name) const;
-  /// The recorded values of a numeric column (NaN rows for text columns).
-  const std::vector<double>& values(int column) const { return numeric_[column]; }
-  /// CSV text: a header line of names and one line per row.
+  /// Whether the rows are kept in memory (not streamed).
+  bool keeps_history() const { return sink_ == nullptr; }
+  /// The recorded values of a numeric column (NaN rows for text columns). Only while
+  /// keeps_history() (throws std::logic_error otherwise).
+  const std::vector<double>& values(int column) const;
+  /// Running statistics of a column (all NaN / zero for text columns).
+  const ColumnStats& stats(int column) const { return stats_[column]; }
+  /// CSV text: a header line of names and one line per row. Only while keeps_history().
   std::string to_csv() const;
 
  private:
+  // The text of the previous value of a numeric column: an unchanged value (a constant channel)
+  // is copied instead of formatted again.
+  struct LastText {
+    std::uint64_t bits = 0;
+    bool valid = false;
+    unsigned char size = 0;
+    char text[32];
+  };
+  void add_name(std::string name);
+  void append_header(std::string& out) const;
+  static void append_number(std::string& out, double v, LastText* last);
+
   std::vector<std::string> names_;
   std::vector<std::function<double()>> numeric_sources_;
   std::vector<std::function<std::string()>> text_sources_;
   std::vector<bool> is_text_;
   std::vector<std::vector<double>> numeric_;
   std::vector<std::vector<std::string>> text_;
+  std::vector<ColumnStats> stats_;
   std::size_t rows_ = 0;
+  // Streaming (stream_to): CSV text not yet handed to the sink, and the per-column last texts.
+  OutputFile* sink_ = nullptr;
+  std::string pending_;
+  std::vector<LastText> last_text_;
 };
 
 /// Shortest round-trip decimal text of a double ("nan" and "inf" spelled out).

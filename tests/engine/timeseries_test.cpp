@@ -1,0 +1,165 @@
+// Tests of aar/timeseries.hpp and aar/output_file.hpp: a streamed series writes exactly the bytes
+// of an in-memory one (repeated values copied, not re-formatted, must not change them), keeps the
+// running statistics the summary needs, and I/O failures are reported.
+#include "aar/timeseries.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+#include "aar/output_file.hpp"
+#include "support/test_support.hpp"
+
+namespace aar {
+namespace {
+
+namespace fs = std::filesystem;
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// Column values at row k: a counter, a constant, a value that changes only every 7 rows, signed
+// zeros, non-finite values, a value equal to the previous one but of opposite zero sign, and text.
+double counter(int k) {
+  return 0.02 * k;
+}
+double steps(int k) {
+  return 1.0 / 3.0 + (k / 7);
+}
+double specials(int k) {
+  const double v[] = {0.0, -0.0, kNaN, kInf, -kInf, 1e-310, -1.5e300, 0.1, 0.1, -0.0};
+  return v[k % 10];
+}
+
+void add_columns(TimeSeries& ts, const int* k) {
+  ts.add_column("t_s", [k] { return counter(*k); });
+  ts.add_column("constant_m", [] { return -123456.78901234567; });
+  ts.add_text_column("state", [k] { return std::string(*k % 3 ? "latched" : "free"); });
+  ts.add_column("steps", [k] { return steps(*k); });
+  ts.add_column("specials", [k] { return specials(*k); });
+}
+
+using test::read_file;
+using test::TempDir;
+
+TEST(TimeSeries, StreamedCsvHasTheBytesOfTheInMemoryOne) {
+  // Enough rows for several chunks handed to the file.
+  const int rows = 40000;
+  int k = 0;
+  TimeSeries kept;
+  add_columns(kept, &k);
+  TimeSeries streamed;
+  add_columns(streamed, &k);
+  const TempDir dir;
+  const fs::path path = dir / "streamed.csv";
+  {
+    OutputFile f(path);
+    streamed.stream_to(&f);
+    EXPECT_FALSE(streamed.keeps_history());
+    for (k = 0; k < rows; ++k) {
+      kept.sample();
+      streamed.sample();
+    }
+    streamed.finish_stream();
+    f.close();
+  }
+  const std::string expected = kept.to_csv();
+  EXPECT_EQ(read_file(path), expected);
+  EXPECT_GT(expected.size(), 1000000u);
+  // The text of each value is its format_double, whatever the previous row held.
+  std::istringstream lines(expected);
+  std::string line;
+  std::getline(lines, line);
+  EXPECT_EQ(line, "t_s,constant_m,state,steps,specials");
+  for (int r = 0; r < 12; ++r) {
+    std::getline(lines, line);
+    EXPECT_EQ(line, format_double(counter(r)) + ",-123456.78901234567," +
+                        (r % 3 ? "latched" : "free") + "," + format_double(steps(r)) + "," +
+                        format_double(specials(r)));
+  }
+  EXPECT_EQ(format_double(-0.0), "0");
+  EXPECT_EQ(format_double(kNaN), "nan");
+  EXPECT_EQ(format_double(-kInf), "-inf");
+  EXPECT_EQ(streamed.rows(), static_cast<std::size_t>(rows));
+  EXPECT_THROW(streamed.values(0), std::logic_error);
+  EXPECT_THROW(streamed.to_csv(), std::logic_error);
+}
+
+TEST(TimeSeries, RunningStatisticsMatchTheHistory) {
+  int k = 0;
+  TimeSeries ts;
+  add_columns(ts, &k);
+  for (k = 0; k < 25; ++k) {
+    ts.sample();
+  }
+  const TimeSeries::ColumnStats& t = ts.stats(0);
+  EXPECT_EQ(t.min, 0.0);
+  EXPECT_EQ(t.max, counter(24));
+  EXPECT_EQ(t.max_abs, counter(24));
+  EXPECT_TRUE(t.any_finite);
+  // Infinities count for min/max, not for max_abs; NaNs for neither.
+  const TimeSeries::ColumnStats& s = ts.stats(4);
+  EXPECT_EQ(s.min, -kInf);
+  EXPECT_EQ(s.max, kInf);
+  EXPECT_EQ(s.max_abs, 1.5e300);
+  // A text column has no statistics.
+  EXPECT_FALSE(ts.stats(2).any_finite);
+  EXPECT_TRUE(std::isnan(ts.stats(2).min));
+  // The same as scanning the kept history.
+  const auto& v = ts.values(3);
+  EXPECT_EQ(ts.stats(3).min, *std::min_element(v.begin(), v.end()));
+  EXPECT_EQ(ts.stats(3).max, *std::max_element(v.begin(), v.end()));
+}
+
+TEST(TimeSeries, AllNanColumnHasNoFiniteValue) {
+  TimeSeries ts;
+  ts.add_column("x", [] { return kNaN; });
+  ts.sample();
+  ts.sample();
+  EXPECT_FALSE(ts.stats(0).any_finite);
+  EXPECT_EQ(ts.stats(0).max_abs, 0.0);
+  EXPECT_TRUE(std::isnan(ts.stats(0).max));
+}
+
+TEST(TimeSeries, StreamingStartsBeforeTheFirstSample) {
+  TimeSeries ts;
+  ts.add_column("x", [] { return 1.0; });
+  ts.sample();
+  const TempDir dir;
+  const fs::path path = dir / "late.csv";
+  OutputFile f(path);
+  EXPECT_THROW(ts.stream_to(&f), std::logic_error);
+  EXPECT_THROW(ts.add_column("y", [] { return 2.0; }), std::logic_error);
+  f.close();
+}
+
+TEST(OutputFile, ReportsAFileThatCannotBeCreated) {
+  try {
+    OutputFile f("/nonexistent-folder/x.csv");
+    FAIL() << "no exception";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("cannot create /nonexistent-folder/x.csv"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(OutputFile, ReportsLostBytes) {
+  if (!fs::exists("/dev/full")) {
+    GTEST_SKIP() << "no /dev/full";
+  }
+  OutputFile f("/dev/full");
+  EXPECT_THROW(
+      {
+        f.write(std::string(1 << 20, 'x'));
+        f.close();
+      },
+      std::runtime_error);
+}
+
+}  // namespace
+}  // namespace aar
