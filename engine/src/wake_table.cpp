@@ -2,11 +2,13 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <stdexcept>
+#include <string_view>
+#include <system_error>
 
 #include "aar/input_error.hpp"
 
@@ -21,26 +23,84 @@ struct Token {
   std::string text;
   int column = 0;
 };
-std::vector<Token> tokens_of(const std::string& line) {
+bool is_space(char c) {
+  return c == ' ' || c == '\t' || c == '\r';
+}
+
+std::vector<Token> tokens_of(std::string_view line) {
   std::vector<Token> out;
   std::size_t i = 0;
   while (i < line.size()) {
-    while (i < line.size() && (line[i] == ' ' || line[i] == '\t' || line[i] == '\r')) ++i;
+    while (i < line.size() && is_space(line[i])) ++i;
     if (i >= line.size()) break;
     const std::size_t start = i;
-    while (i < line.size() && line[i] != ' ' && line[i] != '\t' && line[i] != '\r') ++i;
-    out.push_back({line.substr(start, i - start), static_cast<int>(start) + 1});
+    while (i < line.size() && !is_space(line[i])) ++i;
+    out.push_back({std::string(line.substr(start, i - start)), static_cast<int>(start) + 1});
   }
   return out;
 }
 
-// A finite number spanning the whole token, or nullopt.
+// A finite number spanning the whole token, or nullopt (strtod's syntax: also a leading '+' and
+// hexadecimal numbers).
 std::optional<double> to_number(const std::string& t) {
   if (t.empty()) return std::nullopt;
   char* end = nullptr;
   const double v = std::strtod(t.c_str(), &end);
   if (end != t.c_str() + t.size() || !std::isfinite(v)) return std::nullopt;
   return v;
+}
+
+// The data lines' fast path: a finite number spanning [first, last) with the value strtod gives
+// it, or false (the caller then falls back to to_number, so that what is accepted and the values
+// read never depend on the path). Plain decimals with at most 19 significant digits whose integer
+// significand w is at most 2^53 and whose decimal exponent q is within +-22 are w * 10^q or
+// w / 10^-q: both operands are exact doubles, so the one rounding of that operation gives the
+// correctly rounded value, as strtod (Clinger's fast path). The generated tables' values
+// ("%.7g") all take it. Anything else goes to std::from_chars, also correctly rounded.
+bool fast_number(const char* first, const char* last, double* v) {
+  static constexpr double kPow10[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
+                                      1e8,  1e9,  1e10, 1e11, 1e12, 1e13, 1e14, 1e15,
+                                      1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+  const char* p = first;
+  const bool negative = p < last && *p == '-';
+  if (negative) ++p;
+  std::uint64_t w = 0;
+  int digits = 0, frac_digits = 0;
+  while (p < last && *p >= '0' && *p <= '9') {
+    w = w * 10 + static_cast<std::uint64_t>(*p++ - '0');
+    ++digits;
+  }
+  if (p < last && *p == '.') {
+    ++p;
+    while (p < last && *p >= '0' && *p <= '9') {
+      w = w * 10 + static_cast<std::uint64_t>(*p++ - '0');
+      ++digits;
+      ++frac_digits;
+    }
+  }
+  int exponent = 0;
+  bool plain = digits > 0 && digits <= 19;
+  if (plain && p < last && (*p == 'e' || *p == 'E')) {
+    ++p;
+    const bool exp_negative = p < last && *p == '-';
+    if (p < last && (*p == '-' || *p == '+')) ++p;
+    int exp_digits = 0;
+    while (p < last && *p >= '0' && *p <= '9' && exp_digits < 4) {
+      exponent = exponent * 10 + (*p++ - '0');
+      ++exp_digits;
+    }
+    plain = exp_digits > 0;
+    if (exp_negative) exponent = -exponent;
+  }
+  const int q = exponent - frac_digits;
+  if (plain && p == last && w <= (std::uint64_t{1} << 53) && q >= -22 && q <= 22) {
+    const double m = static_cast<double>(w);  // exact
+    const double a = q < 0 ? m / kPow10[-q] : m * kPow10[q];
+    *v = negative ? -a : a;
+    return true;
+  }
+  const auto r = std::from_chars(first, last, *v);
+  return r.ec == std::errc() && r.ptr == last && std::isfinite(*v);
 }
 
 std::string shortest(double v) {
@@ -51,7 +111,7 @@ std::string shortest(double v) {
 
 class Parser {
  public:
-  Parser(const std::string& text, std::string name) : in_(text), name_(std::move(name)) {}
+  Parser(std::string_view text, std::string name) : text_(text), name_(std::move(name)) {}
 
   WakeTable parse() {
     WakeTable t;
@@ -110,17 +170,46 @@ class Parser {
     for (std::size_t i = 0; i < toks.size(); ++i) s += (i ? " " : "") + toks[i].text;
     return s;
   }
-  // The next line that is neither blank nor a comment, split into tokens; nullopt at the end.
-  std::optional<std::vector<Token>> next_line() {
-    std::string line;
-    while (std::getline(in_, line)) {
+  // The next line of the text (without its '\n'); false at the end.
+  bool raw_line(std::string_view* line) {
+    if (pos_ >= text_.size()) return false;
+    const std::size_t nl = text_.find('\n', pos_);
+    const std::size_t end = nl == std::string_view::npos ? text_.size() : nl;
+    *line = text_.substr(pos_, end - pos_);
+    pos_ = nl == std::string_view::npos ? text_.size() : nl + 1;
+    return true;
+  }
+  // The next line that is neither blank nor a comment, as text; false at the end (line_ counts
+  // every line, and one more at the end, as next_line).
+  bool significant_line(std::string_view* line) {
+    while (raw_line(line)) {
       ++line_;
-      auto toks = tokens_of(line);
-      if (toks.empty() || toks[0].text[0] == '#') continue;
-      return toks;
+      std::size_t i = 0;
+      while (i < line->size() && is_space((*line)[i])) ++i;
+      if (i < line->size() && (*line)[i] != '#') return true;
     }
     ++line_;
-    return std::nullopt;
+    return false;
+  }
+  // The next line that is neither blank nor a comment, split into tokens; nullopt at the end.
+  std::optional<std::vector<Token>> next_line() {
+    std::string_view line;
+    if (!significant_line(&line)) return std::nullopt;
+    return tokens_of(line);
+  }
+  // A data line as exactly three finite numbers separated by blanks, without allocating; false
+  // if it is anything else (the caller then reads it token by token and says what is wrong).
+  static bool fast_data_line(std::string_view line, Vec3* v) {
+    const char* p = line.data();
+    const char* const end = p + line.size();
+    for (int c = 0; c < 3; ++c) {
+      while (p < end && is_space(*p)) ++p;
+      const char* const start = p;
+      while (p < end && !is_space(*p)) ++p;
+      if (p == start || !fast_number(start, p, &(*v)[c])) return false;
+    }
+    while (p < end && is_space(*p)) ++p;
+    return p == end;
   }
 
   void read_axis(const std::vector<Token>& toks, const char* expected_name,
@@ -174,11 +263,20 @@ class Parser {
     t->v_TB_mps.reserve(nodes);
     const std::size_t ny = t->y_m.size(), nz = t->z_m.size();
     for (std::size_t k = 0; k < nodes; ++k) {
+      std::string_view line;
+      const bool have = significant_line(&line);
+      Vec3 v;
+      if (have && fast_data_line(line, &v)) {
+        t->v_TB_mps.push_back(v);
+        continue;
+      }
+      // Not three plain numbers: read the line again token by token, as the header lines are.
       const std::size_t ix = k / (ny * nz), iy = (k / nz) % ny, iz = k % nz;
       const std::string node =
           "data line " + std::to_string(k + 1) + " (node x_m=" + shortest(t->x_m[ix]) +
           ", y_m=" + shortest(t->y_m[iy]) + ", z_m=" + shortest(t->z_m[iz]) + ")";
-      auto row = next_line();
+      std::optional<std::vector<Token>> row;
+      if (have) row = tokens_of(line);
       if (!row || (row->size() == 1 && (*row)[0].text == "end")) {
         fail(line_, "data", std::to_string(k) + " data lines",
              std::to_string(nodes) + " data lines (= " + dims + " nodes)");
@@ -186,7 +284,6 @@ class Parser {
       if (row->size() != 3) {
         fail(line_, node, std::to_string(row->size()) + " values", "3 values (u_mps v_mps w_mps)");
       }
-      Vec3 v;
       for (int c = 0; c < 3; ++c) {
         const auto x = to_number((*row)[c].text);
         if (!x) {
@@ -198,7 +295,8 @@ class Parser {
     }
   }
 
-  std::istringstream in_;
+  std::string_view text_;
+  std::size_t pos_ = 0;
   std::string name_;
   int line_ = 0;
 };
@@ -225,9 +323,19 @@ WakeTable read_wake_table(const std::string& path) {
   std::ifstream f(path, std::ios::binary);
   if (!f)
     throw InputError({path, 0, 0}, "cannot open the wake table (does it exist, is it readable?)");
-  std::ostringstream s;
-  s << f.rdbuf();
-  return parse_wake_table(s.str(), path);
+  // Read in one piece (the default table is 1.8 MB): no stream buffer copies.
+  std::string text;
+  f.seekg(0, std::ios::end);
+  const std::streamoff size = f.tellg();
+  f.seekg(0, std::ios::beg);
+  if (size > 0) {
+    text.resize(static_cast<std::size_t>(size));
+    f.read(text.data(), size);
+  }
+  if (!f) {
+    throw InputError({path, 0, 0}, "cannot read the wake table (is it a regular file?)");
+  }
+  return parse_wake_table(text, path);
 }
 
 std::string format_wake_table(const WakeTable& t) {

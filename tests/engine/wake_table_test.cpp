@@ -4,6 +4,12 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <random>
+
 #include "aar/input_error.hpp"
 #include "support/test_support.hpp"
 
@@ -102,6 +108,60 @@ TEST(WakeTable, RefusesMissingAndNonFiniteValues) {
   t = small_table();
   t.replace(t.find("\n3 -3 1.500000\n"), 15, "\n3 -3 inf\n");
   EXPECT_NE(error_of(t).find("found 'inf', expected a finite number"), std::string::npos);
+}
+
+// The data lines are read on a fast path (exact decimal arithmetic, then std::from_chars) with
+// strtod as the fallback: every value must be the double strtod gives its text, on every path.
+TEST(WakeTable, DataValuesAreTheDoublesStrtodReads) {
+  std::vector<std::string> texts = {"0",
+                                    "-0",
+                                    "0.0",
+                                    "1",
+                                    "-1.5",
+                                    "+2.25",
+                                    "1e22",
+                                    "1e23",
+                                    "-1.478914e-05",
+                                    "9007199254740992",
+                                    "9007199254740993",
+                                    "0.1",
+                                    "1.",
+                                    ".5",
+                                    "3.4028236e38",
+                                    "1e-310",
+                                    "0x1.8p1",
+                                    "1E5",
+                                    "2.5e+3",
+                                    "123456789012345678901234",
+                                    "0.000000000000000000000000001",
+                                    "4.9e-324",
+                                    "1.7976931348623157e308",
+                                    "-0.01303102"};
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> mag(-8.0, 8.0);
+  char buf[64];
+  while (texts.size() < 3 * 2000) {
+    const double v = std::pow(10.0, mag(rng)) * (rng() % 2 ? 1.0 : -1.0);
+    const char* formats[] = {"%.7g", "%.17g", "%.3f", "%.12e"};
+    std::snprintf(buf, sizeof(buf), formats[rng() % 4], v);
+    texts.push_back(buf);
+  }
+  texts.resize(3 * 2000);
+  std::string s = "boomsim-wake-table 1\naxis x_m 2 0 1\naxis y_m 2 0 1\naxis z_m 500 ";
+  for (int i = 0; i < 500; ++i) {
+    s += " " + std::to_string(i);
+  }
+  s += "\ndata u_mps v_mps w_mps 2000\n";
+  for (std::size_t k = 0; k < 2000; ++k) {
+    s += texts[3 * k] + (k % 2 ? "\t" : " ") + texts[3 * k + 1] + "  " + texts[3 * k + 2] + "\r\n";
+  }
+  const WakeTable t = parse_wake_table(s + "end\n", "t.wake");
+  ASSERT_EQ(t.v_TB_mps.size(), 2000u);
+  for (std::size_t i = 0; i < texts.size(); ++i) {
+    const double expected = std::strtod(texts[i].c_str(), nullptr);
+    const double got = t.v_TB_mps[i / 3][static_cast<int>(i % 3)];
+    EXPECT_EQ(std::memcmp(&expected, &got, sizeof got), 0) << texts[i] << " read as " << got;
+  }
 }
 
 TEST(WakeTable, MissingFileIsAnInputError) {
