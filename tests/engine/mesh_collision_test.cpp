@@ -139,12 +139,7 @@ struct StrikeRig {
   Mat3 R_P_OB;
 
   explicit StrikeRig(const RigidBodyState& s) {
-    MassProperties mp;
-    mp.mass_kg = 65000;
-    mp.Ixx_kgm2 = 1.0e6;
-    mp.Iyy_kgm2 = 2.4e6;
-    mp.Izz_kgm2 = 3.2e6;
-    mp.Ixz_kgm2 = 5e4;
+    const MassProperties mp = test::e7a_reference_mass();
     R_P_OB = principal_axes(mp.inertia_OB()).R_OB_P.transpose();
     auto shape = make_hull_compound(own, {}, R_P_OB);
     own_shape = shape.get();
@@ -229,6 +224,32 @@ TEST(BoomStrike, TubeThroughTheFuselageIsAStrike) {
   EXPECT_EQ(rig.log.count("boom_strike", "tube"), 1);
   EXPECT_EQ(rig.log.events().front().event, "boom_strike");
   EXPECT_NE(rig.log.events().front().details.find("ownship_part=fuselage"), std::string::npos);
+}
+
+// The reduced-rate check: while inactive no boom pair is tested (no manifold point, no strike);
+// the first active substep finds the strike.
+TEST(BoomStrike, AnInactiveMonitorTestsNothingUntilSwitchedOn) {
+  StrikeRig rig(RigidBodyState{});
+  const double e = 30 * kDeg;
+  rig.place_boom(Vec3::Zero() - p_TB_nozzle_from_pivot(e, 0.0, 4.75), e, 0.0, 0.0);
+  rig.monitor->set_active(false);
+  rig.world.step_substeps(3);
+  EXPECT_TRUE(rig.monitor->strikes().empty());
+  EXPECT_EQ(rig.monitor->receptacle_contacts(), 0);
+  rig.monitor->set_active(true);
+  rig.world.step_substeps(1);
+  const std::size_t n = rig.monitor->strikes().size();
+  ASSERT_GE(n, 1u);
+  EXPECT_EQ(rig.monitor->strikes()[0].part, "tube");
+  // Switching off and on again does not repeat the episode's event, nor stack Bullet's ignore
+  // list (setIgnoreCollisionCheck is called on changes only).
+  rig.monitor->set_active(false);
+  rig.monitor->set_active(false);
+  rig.monitor->set_active(true);
+  rig.world.step_substeps(1);
+  EXPECT_EQ(rig.monitor->strikes().size(), n);
+  EXPECT_EQ(rig.log.count("boom_strike", "tube"), 1);
+  EXPECT_TRUE(rig.monitor->striking());
 }
 
 TEST(BoomStrike, NozzleOnTheFuselageAwayFromTheReceptacleIsANozzleStrike) {

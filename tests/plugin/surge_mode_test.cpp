@@ -5,6 +5,8 @@
 // from the simulated motion, must be sqrt(K_x/m) and B_x / (2 sqrt(K_x m)) within 1 %.
 #include <gtest/gtest.h>
 
+#include "support/test_support.hpp"
+
 #include <cmath>
 #include <vector>
 
@@ -25,12 +27,8 @@ struct Measured {
 
 Measured run_surge(double K_x, double B_x, double duration_s) {
   const double m = 65000;
-  MassProperties mp;
+  MassProperties mp = aar::test::e7a_reference_mass();
   mp.mass_kg = m;
-  mp.Ixx_kgm2 = 1.0e6;
-  mp.Iyy_kgm2 = 2.4e6;
-  mp.Izz_kgm2 = 3.2e6;
-  mp.Ixz_kgm2 = 5.0e4;
 
   BoomSpec spec;
   spec.initial = InitialLatch::kLatched;

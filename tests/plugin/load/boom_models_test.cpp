@@ -12,6 +12,7 @@
 #include "aar/input_error.hpp"
 #include "aar/plugin_loader.hpp"
 #include "aar/tanker_path.hpp"
+#include "support/test_support.hpp"
 
 namespace aar {
 namespace {
@@ -24,16 +25,6 @@ const Vec3 kUarrsiOB(10.8, 0.0, -2.0);
 // Boom push-back at trim on the ownship: K_x x = 2e3 * 2.5 = 5 kN along the boom, away from the
 // pivot, u = (-cos 30, 0, sin 30) (level tanker heading north: W = TB axes).
 const Vec3 kTrimForceW = 5000.0 * Vec3(-std::cos(30 * kDeg), 0.0, std::sin(30 * kDeg));
-
-MassProperties ownship_mass() {
-  MassProperties mp;
-  mp.mass_kg = 65000;
-  mp.Ixx_kgm2 = 1.0e6;
-  mp.Iyy_kgm2 = 2.4e6;
-  mp.Izz_kgm2 = 3.2e6;
-  mp.Ixz_kgm2 = 5.0e4;
-  return mp;
-}
 
 /// Holds the ownship in formation against the trim boom load (scaled by `hold_scale`) and adds the
 /// surge, heave and sway steps of the constraint boom's acceptance rig (2 kN forward at 1 s, 1 kN
@@ -80,7 +71,7 @@ struct Host {
     RigidBodyState s;
     s.p_W_m = ts.p_W_point(kContactTB + uarrsi_offset_TB) - kUarrsiOB;
     s.v_W_mps = ts.v_W_mps;
-    ownship = &world.add_body(std::make_unique<RigidBody>(ownship_mass(), s));
+    ownship = &world.add_body(std::make_unique<RigidBody>(test::e7a_reference_mass(), s));
   }
   ~Host() {
     plugin.reset();
