@@ -13,6 +13,7 @@
 #include <string>
 
 #include "aar/bullet_conversions.hpp"
+#include "aar/mlcp_solver.hpp"
 
 namespace aar {
 
@@ -36,6 +37,12 @@ World::World(const WorldParams& params) : params_(params) {
                                                          solver_.get(), collision_config_.get());
       break;
     case SolverKind::kMlcpDantzig:
+      mlcp_inner_ = std::make_unique<DantzigMlcp>();
+      solver_ = std::make_unique<MlcpSolver>(mlcp_inner_.get());
+      world_ = std::make_unique<btDiscreteDynamicsWorld>(dispatcher_.get(), broadphase_.get(),
+                                                         solver_.get(), collision_config_.get());
+      break;
+    case SolverKind::kMlcpDantzigStock:
       mlcp_inner_ = std::make_unique<btDantzigSolver>();
       solver_ = std::make_unique<btMLCPSolver>(mlcp_inner_.get());
       world_ = std::make_unique<btDiscreteDynamicsWorld>(dispatcher_.get(), broadphase_.get(),

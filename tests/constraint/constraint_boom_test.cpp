@@ -4,9 +4,12 @@
 // create and remove the joint without a spike.
 #include "aar/boom/constraint_boom.hpp"
 
+#include <BulletDynamics/Dynamics/btDiscreteDynamicsWorld.h>
 #include <BulletDynamics/Dynamics/btRigidBody.h>
+#include <BulletDynamics/MLCPSolvers/btMLCPSolver.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
@@ -252,6 +255,48 @@ TEST(ConstraintBoom, RefusesUnphysicalParameters) {
   p = ConstraintBoomParams{};
   p.bodies.telescope_mass_kg = 0.0;
   EXPECT_EQ(message(p), "ConstraintBoom: boom body masses must be > 0");
+}
+
+// aar::MlcpSolver (SolverKind::kMlcpDantzig) against Bullet's own btMLCPSolver(btDantzigSolver)
+// on the latched rig in a turn with the surge, heave and sway steps: the same motion and joint
+// force to rounding (the bilateral rows are factorised at once instead of pivoted in one by one),
+// and never the iterative fallback.
+TEST(ConstraintBoom, FastMlcpSolverMatchesBulletsOwn) {
+  auto run = [](SolverKind solver, std::vector<Vec3>* F, std::vector<Vec3>* p) {
+    RigParams rp;
+    rp.motion = TankerMotion::kTurn;
+    rp.steps = standard_excitation();
+    rp.solver = solver;
+    ConstraintRig rig(rp);
+    rig.on_substep = [&](const ConstraintBoomSubstep& s) {
+      F->push_back(s.F_W_on_ownship);
+      p->push_back(rig.ownship().p_W());
+    };
+    rig.run(6.0);
+    const auto* mlcp = dynamic_cast<btMLCPSolver*>(rig.world().bullet().getConstraintSolver());
+    EXPECT_NE(mlcp, nullptr);
+    EXPECT_EQ(mlcp->getNumFallbacks(), 0);
+  };
+  std::vector<Vec3> F_fast, p_fast, F_stock, p_stock;
+  run(SolverKind::kMlcpDantzig, &F_fast, &p_fast);
+  run(SolverKind::kMlcpDantzigStock, &F_stock, &p_stock);
+  ASSERT_EQ(F_fast.size(), F_stock.size());
+  ASSERT_EQ(F_fast.size(), 1440u);
+  double max_dF = 0.0, max_F = 0.0, max_dp = 0.0;
+  for (std::size_t i = 0; i < F_fast.size(); ++i) {
+    max_dF = std::max(max_dF, (F_fast[i] - F_stock[i]).norm());
+    max_F = std::max(max_F, F_stock[i].norm());
+    max_dp = std::max(max_dp, (p_fast[i] - p_stock[i]).norm());
+  }
+  // Rounding of two factorisations of the same 12 x 12 system, accumulated over 1440 substeps:
+  // measured 1.4e-9 relative in force and 7e-13 m in position; 1e-7 and 1e-7 m leave room for other
+  // compilers and stay far below the boom's own physics (the massless-model error is 1e-6 x boom
+  // mass in kg, 8e-4 relative here).
+  EXPECT_GT(max_F, 1e3);
+  EXPECT_LT(max_dF / max_F, 1e-7);
+  EXPECT_LT(max_dp, 1e-7);
+  std::printf("fast vs stock MLCP: max |dF| / max |F| = %.2e, max |dp| = %.2e m\n", max_dF / max_F,
+              max_dp);
 }
 
 }  // namespace

@@ -15,7 +15,7 @@ class btCollisionConfiguration;
 class btCollisionDispatcher;
 class btBroadphaseInterface;
 class btConstraintSolver;
-class btDantzigSolver;
+class btMLCPSolverInterface;
 class btDynamicsWorld;
 
 namespace aar {
@@ -23,8 +23,10 @@ namespace aar {
 /// Which Bullet constraint solver the world uses.
 enum class SolverKind {
   kSequentialImpulse,  ///< Bullet's default projected Gauss-Seidel
-  kMlcpDantzig,        ///< direct btMLCPSolver(btDantzigSolver): exact for light booms
+  kMlcpDantzig,        ///< direct MLCP (Dantzig), exact for light booms: aar::MlcpSolver
   kMultiBody,          ///< btMultiBodyDynamicsWorld with btMultiBodyConstraintSolver
+  kMlcpDantzigStock,   ///< Bullet's own btMLCPSolver(btDantzigSolver): the reference for
+                       ///< kMlcpDantzig
 };
 
 struct WorldParams {
@@ -76,7 +78,7 @@ class World {
   std::unique_ptr<btCollisionConfiguration> collision_config_;
   std::unique_ptr<btCollisionDispatcher> dispatcher_;
   std::unique_ptr<btBroadphaseInterface> broadphase_;
-  std::unique_ptr<btDantzigSolver> mlcp_inner_;
+  std::unique_ptr<btMLCPSolverInterface> mlcp_inner_;
   std::unique_ptr<btConstraintSolver> solver_;
   std::unique_ptr<btDiscreteDynamicsWorld> world_;
   std::vector<std::unique_ptr<RigidBody>> bodies_;
