@@ -3,6 +3,8 @@
 #include <BulletCollision/CollisionShapes/btSphereShape.h>
 #include <BulletDynamics/Dynamics/btRigidBody.h>
 
+#include <cstring>
+
 #include "aar/bullet_conversions.hpp"
 
 namespace aar {
@@ -46,8 +48,21 @@ Vec3 RigidBody::v_W() const {
   return to_eigen(body_->getLinearVelocity());
 }
 Mat3 RigidBody::R_W_OB() const {
-  const Mat3 R_W_P = to_eigen_matrix(body_->getCenterOfMassTransform().getBasis());
-  return R_W_P * pa_.R_OB_P.transpose();
+  const btMatrix3x3& basis = body_->getCenterOfMassTransform().getBasis();
+  double key[9];
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) {
+      key[3 * i + j] = basis[i][j];
+    }
+  }
+  // Bitwise: +0 and -0 (or two NaNs) must not be taken for each other.
+  if (!R_W_OB_valid_ || std::memcmp(key, R_W_P_key_, sizeof key) != 0) {
+    const Mat3 R_W_P = to_eigen_matrix(basis);
+    R_W_OB_cached_ = R_W_P * pa_.R_OB_P.transpose();
+    std::memcpy(R_W_P_key_, key, sizeof key);
+    R_W_OB_valid_ = true;
+  }
+  return R_W_OB_cached_;
 }
 Euler321 RigidBody::euler() const {
   return euler_321_from_dcm(R_W_OB().transpose());

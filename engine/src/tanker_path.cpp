@@ -1,6 +1,7 @@
 #include "aar/tanker_path.hpp"
 
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -78,6 +79,20 @@ TankerState TankerPath::turn(const Vec3& p0, double psi0, double tau) const noex
 }
 
 TankerState TankerPath::state(double t_s) const noexcept {
+  for (const Memo& m : memo_) {
+    if (m.valid && std::memcmp(&m.t_s, &t_s, sizeof t_s) == 0) {
+      return m.state;
+    }
+  }
+  Memo& m = memo_[memo_next_];
+  memo_next_ = 1 - memo_next_;
+  m.state = evaluate(t_s);
+  m.t_s = t_s;
+  m.valid = true;
+  return m.state;
+}
+
+TankerState TankerPath::evaluate(double t_s) const noexcept {
   const TankerPathParams& p = params_;
   switch (p.kind) {
     case TankerPathKind::kStraight:

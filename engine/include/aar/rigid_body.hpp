@@ -107,6 +107,13 @@ class RigidBody {
   GyroscopicTerm gyro_;
   std::unique_ptr<btCollisionShape> shape_;
   std::unique_ptr<btRigidBody> body_;
+  // R_W_OB() is read some twenty times per substep (every action, the pilot, the boom) while the
+  // attitude changes only in Bullet's integration: the last result, with the bits of the Bullet
+  // basis it was computed from. A hit returns exactly what the product would (same inputs, same
+  // operations), so results do not change; any write to the body's transform is a miss.
+  mutable double R_W_P_key_[9] = {};
+  mutable Mat3 R_W_OB_cached_ = Mat3::Zero();
+  mutable bool R_W_OB_valid_ = false;
 };
 
 }  // namespace aar

@@ -63,10 +63,22 @@ class TankerPath {
   /// State on a turn entered at p0 with heading psi0, after tau seconds.
   TankerState turn(const Vec3& p0, double psi0, double tau) const noexcept;
 
+  TankerState evaluate(double t_s) const noexcept;
+
   TankerPathParams params_;
   double omega_ = 0.0;
   double t_straight_ = 0.0;
   double t_half_turn_ = 0.0;
+  // state(t) is asked for the same few times within a substep (wake, boom, pilot, recording,
+  // each at t, the constraint boom also at t + h): the last two results, keyed on the bits of t.
+  // A hit is exactly what evaluate(t) returns, so results do not change.
+  struct Memo {
+    double t_s = 0.0;
+    bool valid = false;
+    TankerState state;
+  };
+  mutable Memo memo_[2];
+  mutable int memo_next_ = 0;
 };
 
 }  // namespace aar
