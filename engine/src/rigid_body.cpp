@@ -3,11 +3,19 @@
 #include <BulletCollision/CollisionShapes/btSphereShape.h>
 #include <BulletDynamics/Dynamics/btRigidBody.h>
 
+#include <cstdint>
 #include <cstring>
 
 #include "aar/bullet_conversions.hpp"
 
 namespace aar {
+namespace {
+std::uint64_t bits_of(double d) {
+  std::uint64_t u;
+  std::memcpy(&u, &d, sizeof u);
+  return u;
+}
+}  // namespace
 
 RigidBody::RigidBody(const MassProperties& mp, const RigidBodyState& initial,
                      std::unique_ptr<btCollisionShape> shape, GyroscopicTerm gyro)
@@ -49,21 +57,27 @@ Vec3 RigidBody::v_W() const {
 }
 Mat3 RigidBody::R_W_OB() const {
   const btMatrix3x3& basis = body_->getCenterOfMassTransform().getBasis();
-  double key[9];
-  for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < 3; ++j) {
-      key[3 * i + j] = basis[i][j];
+  // Compared bit for bit (+0 and -0, or two NaNs, must not be taken for each other), one 64-bit
+  // word per element: no call, no wide reload of narrow stores.
+  bool same = R_W_OB_valid_;
+  for (int i = 0; i < 3 && same; ++i) {
+    for (int j = 0; j < 3 && same; ++j) {
+      same = bits_of(basis[i][j]) == R_W_P_key_[3 * i + j];
     }
   }
-  // Bitwise: +0 and -0 (or two NaNs) must not be taken for each other.
-  if (!R_W_OB_valid_ || std::memcmp(key, R_W_P_key_, sizeof key) != 0) {
+  if (!same) {
     const Mat3 R_W_P = to_eigen_matrix(basis);
     R_W_OB_cached_ = R_W_P * pa_.R_OB_P.transpose();
-    std::memcpy(R_W_P_key_, key, sizeof key);
+    for (int i = 0; i < 3; ++i) {
+      for (int j = 0; j < 3; ++j) {
+        R_W_P_key_[3 * i + j] = bits_of(basis[i][j]);
+      }
+    }
     R_W_OB_valid_ = true;
   }
   return R_W_OB_cached_;
 }
+
 Euler321 RigidBody::euler() const {
   return euler_321_from_dcm(R_W_OB().transpose());
 }

@@ -1,6 +1,7 @@
 #include "aar/tanker_path.hpp"
 
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <limits>
 #include <stdexcept>
@@ -79,15 +80,17 @@ TankerState TankerPath::turn(const Vec3& p0, double psi0, double tau) const noex
 }
 
 TankerState TankerPath::state(double t_s) const noexcept {
+  std::uint64_t key;
+  std::memcpy(&key, &t_s, sizeof key);  // bit for bit: -0 is not +0
   for (const Memo& m : memo_) {
-    if (m.valid && std::memcmp(&m.t_s, &t_s, sizeof t_s) == 0) {
+    if (m.valid && m.t_bits == key) {
       return m.state;
     }
   }
   Memo& m = memo_[memo_next_];
   memo_next_ = 1 - memo_next_;
   m.state = evaluate(t_s);
-  m.t_s = t_s;
+  m.t_bits = key;
   m.valid = true;
   return m.state;
 }

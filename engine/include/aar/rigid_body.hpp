@@ -9,6 +9,7 @@
 #include <BulletCollision/CollisionShapes/btCollisionShape.h>
 #include <BulletDynamics/Dynamics/btRigidBody.h>
 
+#include <cstdint>
 #include <memory>
 
 #include "aar/frames.hpp"
@@ -111,7 +112,7 @@ class RigidBody {
   // attitude changes only in Bullet's integration: the last result, with the bits of the Bullet
   // basis it was computed from. A hit returns exactly what the product would (same inputs, same
   // operations), so results do not change; any write to the body's transform is a miss.
-  mutable double R_W_P_key_[9] = {};
+  mutable std::uint64_t R_W_P_key_[9] = {};
   mutable Mat3 R_W_OB_cached_ = Mat3::Zero();
   mutable bool R_W_OB_valid_ = false;
 };

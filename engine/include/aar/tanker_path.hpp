@@ -9,6 +9,8 @@
 /// modelled: TB is the tanker's wind axes), so TB is reached from W by yaw psi (the track) and roll
 /// phi (the bank), with zero pitch. Altitude is constant. See docs/tanker.md.
 
+#include <cstdint>
+
 #include "aar/frames.hpp"
 #include "aar/tanker_state.hpp"
 
@@ -73,7 +75,7 @@ class TankerPath {
   // each at t, the constraint boom also at t + h): the last two results, keyed on the bits of t.
   // A hit is exactly what evaluate(t) returns, so results do not change.
   struct Memo {
-    double t_s = 0.0;
+    std::uint64_t t_bits = 0;
     bool valid = false;
     TankerState state;
   };
