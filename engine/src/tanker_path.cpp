@@ -1,6 +1,8 @@
 #include "aar/tanker_path.hpp"
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -78,6 +80,22 @@ TankerState TankerPath::turn(const Vec3& p0, double psi0, double tau) const noex
 }
 
 TankerState TankerPath::state(double t_s) const noexcept {
+  std::uint64_t key;
+  std::memcpy(&key, &t_s, sizeof key);  // bit for bit: -0 is not +0
+  for (const Memo& m : memo_) {
+    if (m.valid && m.t_bits == key) {
+      return m.state;
+    }
+  }
+  Memo& m = memo_[memo_next_];
+  memo_next_ = 1 - memo_next_;
+  m.state = evaluate(t_s);
+  m.t_bits = key;
+  m.valid = true;
+  return m.state;
+}
+
+TankerState TankerPath::evaluate(double t_s) const noexcept {
   const TankerPathParams& p = params_;
   switch (p.kind) {
     case TankerPathKind::kStraight:
