@@ -23,6 +23,7 @@ namespace aar {
 namespace {
 
 const char* kAxes[3] = {"x", "y", "z"};
+constexpr double kOwnshipHullSlab_m = 0.0;  // HullParams::max_child_length_m of the ownship
 
 // The boom's nominal contact point when the plugin does not say: the reference sheet's defaults
 // (pivot (-24.5, 0, 0) m, 14.5 m of boom at 30 deg below the tanker's horizontal, straight aft).
@@ -191,17 +192,16 @@ void Simulation::build_ownship() {
   const AircraftParams params =
       with_mass(aircraft, ts.mass_kg > 0 ? ts.mass_kg : aircraft.mass.mass_kg);
   if (aircraft.mesh) {
-    // The ownship collides with its mesh's convex hulls (one per part) for boom-strike detection;
-    // its Bullet body lives in the principal frame P (rigid_body.hpp).
+    // The ownship's mesh hulls, for the boom plugin's strike detection (which tests them in a
+    // collision world of its own). In the axes of the ownship's Bullet body, the principal frame
+    // P (rigid_body.hpp), and in slabs of at most 4 m so that a test runs on the few slabs near
+    // the boom (docs/meshes.md).
     const Mat3 R_P_OB = principal_axes(params.mass.inertia_OB()).R_OB_P.transpose();
-    auto shape = make_hull_compound(*aircraft.mesh, {}, R_P_OB);
-    ownship_shape_ = shape.get();
-    body_ = &world_->add_body(std::make_unique<RigidBody>(params.mass, t.body, std::move(shape)),
-                              /*collides=*/true);
-    set_collision_group(world_->bullet(), body_->bullet(), kCollisionOwnship);
-  } else {
-    body_ = &world_->add_body(std::make_unique<RigidBody>(params.mass, t.body));
+    HullParams hp;
+    hp.max_child_length_m = kOwnshipHullSlab_m;
+    ownship_shape_ = make_hull_compound(*aircraft.mesh, {}, R_P_OB, Vec3::Zero(), hp);
   }
+  body_ = &world_->add_body(std::make_unique<RigidBody>(params.mass, t.body));
   ownship_ = std::make_unique<Ownship>(params, body_, &events_);
   if (aircraft.mesh) {
     ownship_mesh_file_ = aircraft.mesh->file;
@@ -359,7 +359,7 @@ PluginContext Simulation::plugin_context(const AircraftParams& aircraft, TimeSer
                     std::nullopt,
                     "",
                     aircraft.mesh.get(),
-                    ownship_shape_};
+                    ownship_shape_.get()};
   if (spec_.tanker && spec_.tanker->mesh) {
     ctx.p_TB_boom_pivot_m = tanker_geometry(*spec_.tanker->mesh).p_TB_boom_pivot;
     ctx.boom_pivot_source = mesh_node_source(spec_.tanker->mesh->file, "boom_pivot");

@@ -17,17 +17,19 @@
 
 namespace aar {
 
+std::unique_ptr<btCollisionConfiguration> small_collision_configuration() {
+  btDefaultCollisionConstructionInfo cci;
+  cci.m_defaultMaxPersistentManifoldPoolSize = 64;
+  cci.m_defaultMaxCollisionAlgorithmPoolSize = 64;
+  return std::make_unique<btDefaultCollisionConfiguration>(cci);
+}
+
 World::World(const WorldParams& params) : params_(params) {
   if (!(params_.fixed_dt_s > 0.0) || !std::isfinite(params_.fixed_dt_s)) {
     throw std::invalid_argument("World: fixed_dt_s must be positive, found " +
                                 std::to_string(params_.fixed_dt_s));
   }
-  // Small pools: a handful of bodies need few manifolds, and Bullet's default 4096-entry pools cost
-  // about 25 ms of start-up (measured) for nothing.
-  btDefaultCollisionConstructionInfo cci;
-  cci.m_defaultMaxPersistentManifoldPoolSize = 64;
-  cci.m_defaultMaxCollisionAlgorithmPoolSize = 64;
-  collision_config_ = std::make_unique<btDefaultCollisionConfiguration>(cci);
+  collision_config_ = small_collision_configuration();
   dispatcher_ = std::make_unique<btCollisionDispatcher>(collision_config_.get());
   broadphase_ = std::make_unique<btDbvtBroadphase>();
   switch (params_.solver) {

@@ -106,6 +106,81 @@ TEST(MeshHulls, OneHullPerPartMadeOfThePartsOwnVertices) {
   EXPECT_FALSE(rear);
 }
 
+/// A closed box part [m]: 8 corners, 12 triangles.
+MeshAsset box_asset(const Vec3& lo, const Vec3& hi) {
+  MeshAsset a;
+  a.file = "box";
+  a.reference_node = "cg";
+  MeshPart p;
+  p.name = "box";
+  for (int i = 0; i < 8; ++i) {
+    p.vertices_m.push_back(
+        Vec3((i & 1) ? hi.x() : lo.x(), (i & 2) ? hi.y() : lo.y(), (i & 4) ? hi.z() : lo.z()));
+  }
+  // Two triangles per face (winding is irrelevant to a hull).
+  const std::uint32_t faces[6][4] = {{0, 1, 3, 2}, {4, 5, 7, 6}, {0, 1, 5, 4},
+                                     {2, 3, 7, 6}, {0, 2, 6, 4}, {1, 3, 7, 5}};
+  for (const auto& f : faces) {
+    p.triangles.push_back({f[0], f[1], f[2]});
+    p.triangles.push_back({f[0], f[2], f[3]});
+  }
+  a.parts.push_back(p);
+  return a;
+}
+
+// compound_distance against the closed form: two unit cubes 3 m apart centre to centre along x
+// have a 2 m gap, less the two 0.02 m margins; turning one by 90 deg about x changes nothing.
+TEST(MeshHulls, CompoundDistanceIsTheGapLessTheMargins) {
+  const MeshAsset cube = box_asset(Vec3(-0.5, -0.5, -0.5), Vec3(0.5, 0.5, 0.5));
+  const auto a = make_hull_compound(cube), b = make_hull_compound(cube);
+  btTransform Ta, Tb;
+  Ta.setIdentity();
+  Tb.setIdentity();
+  Tb.setOrigin(btVector3(3.0, 0.0, 0.0));
+  EXPECT_NEAR(compound_distance(*a, Ta, *b, Tb), 2.0 - 0.04, 1e-6);
+  Tb.setRotation(btQuaternion(btVector3(1, 0, 0), M_PI / 2));
+  EXPECT_NEAR(compound_distance(*a, Ta, *b, Tb), 2.0 - 0.04, 1e-6);
+  // Diagonal offset (3, 4, 0): the gap is between the nearest edges, (2, 3, 0) long.
+  Tb.setRotation(btQuaternion::getIdentity());
+  Tb.setOrigin(btVector3(3.0, 4.0, 0.0));
+  EXPECT_NEAR(compound_distance(*a, Ta, *b, Tb), std::sqrt(13.0) - 0.04, 1e-6);
+  // Overlapping: negative.
+  Tb.setOrigin(btVector3(0.5, 0.0, 0.0));
+  EXPECT_LT(compound_distance(*a, Ta, *b, Tb), 0.0);
+}
+
+// Slabs: a 10 m box cut into slabs of at most 3 m gives ceil(10 / 3) = 4 hulls that together
+// are the box again (a convex part loses nothing): the same distance to a cube off either end
+// and off its middle, and every slab's vertices inside the box.
+TEST(MeshHulls, SlabsOfALongPartCoverItExactly) {
+  const MeshAsset bar = box_asset(Vec3(-5, -0.5, -0.5), Vec3(5, 0.5, 0.5));
+  HullParams slabs;
+  slabs.max_child_length_m = 3.0;
+  const auto one = make_hull_compound(bar);
+  const auto cut = make_hull_compound(bar, {}, Mat3::Identity(), Vec3::Zero(), slabs);
+  ASSERT_EQ(cut->getNumChildShapes(), 4);
+  EXPECT_EQ(cut->part_names(), std::vector<std::string>(4, "box"));
+  for (int i = 0; i < 4; ++i) {
+    const auto v = cut->hull_vertices(i);
+    EXPECT_EQ(v.size(), 8u) << "slab " << i << " is a box";
+    for (const Vec3& p : v) {
+      EXPECT_LE(std::abs(p.x()), 5.0 + 1e-12);
+      EXPECT_LE(std::abs(p.y()), 0.5 + 1e-12);
+    }
+  }
+  const MeshAsset cube = box_asset(Vec3(-0.5, -0.5, -0.5), Vec3(0.5, 0.5, 0.5));
+  const auto probe = make_hull_compound(cube);
+  btTransform Tbar, Tp;
+  Tbar.setIdentity();
+  Tp.setIdentity();
+  for (const btVector3& at : {btVector3(7, 0, 0), btVector3(-7.2, 0, 0), btVector3(0.3, 0, 2.5)}) {
+    Tp.setOrigin(at);
+    EXPECT_NEAR(compound_distance(*cut, Tbar, *probe, Tp),
+                compound_distance(*one, Tbar, *probe, Tp), 1e-9)
+        << at.x() << " " << at.z();
+  }
+}
+
 TEST(MeshHulls, MissingPartIsAMeshError) {
   const MeshAsset boom = load_boom_mesh(asset("arbs_boom.glb"));
   EXPECT_THROW(make_hull_compound(boom, {"drogue"}), MeshError);

@@ -46,6 +46,12 @@ struct HullParams {
   int max_vertices = 128;
   /// Bullet's collision margin [m], > 0: the hull is inflated by it in contact tests.
   double margin_m = 0.02;
+  /// Parts longer than this [m] along their longest axis (of the shape's local axes) are cut into
+  /// equal slabs no longer than this, each its own hull, the part's triangles clipped exactly at
+  /// the slab planes: the union of the slab hulls covers the part, hugs it more closely than one
+  /// hull (a long fuselage's hull bridges its upswept tail), and a contact test then runs only on
+  /// the slabs near the other body, each with fewer vertices. 0: one hull per part.
+  double max_child_length_m = 0.0;
 };
 
 /// A btCompoundShape that owns its convex-hull children, one per mesh part. Child index i is
@@ -70,7 +76,8 @@ class MeshCompoundShape : public btCompoundShape {
 };
 
 /// The convex hulls of `parts` of `asset` (every part if empty; MeshError if one is not there) in
-/// one compound. A vertex v (asset body axes from its reference node) lands at
+/// one compound (several per part when HullParams::max_child_length_m cuts it into slabs; every
+/// child carries its part's name). A vertex v (asset body axes from its reference node) lands at
 /// R_local_body * (v - p_body_origin) in the shape's local axes: for the ownship's RigidBody,
 /// whose Bullet body lives in the principal frame P at the CG, R_local_body = R_P_OB and
 /// p_body_origin = 0; for a telescope body whose origin is telescope_root, p_body_origin =
@@ -90,6 +97,14 @@ std::vector<std::string> boom_nozzle_parts(const MeshAsset& boom);
 /// Largest distance [m] of any point of `shape` (hull vertices plus margin) from `p_local` (the
 /// shape's local axes): the `reach_m` of a BoomPartObject.
 double shape_reach(const MeshCompoundShape& shape, const Vec3& p_local);
+
+/// The distance [m] between two compounds of convex children at the given poses, margins
+/// included (negative when they overlap: then a penetration depth, not to be relied on), the
+/// minimum over child pairs (GJK). Child pairs whose bounding boxes are further apart than the
+/// best distance found so far are not tested. Used to skip the narrow phase while a boom part is
+/// provably clear of the ownship.
+double compound_distance(const btCompoundShape& a, const btTransform& T_W_a,
+                         const btCompoundShape& b, const btTransform& T_W_b);
 
 /// Collision filter groups (bits above Bullet's predefined ones, which stop at 32).
 enum CollisionGroup : int {
@@ -170,6 +185,14 @@ class BoomStrikeMonitor : public StepObserver {
   /// rate than the physics: off, no pair is tested and check() does nothing). On by default.
   void set_active(bool active);
   bool active() const { return active_; }
+  /// The same for boom part k alone (on by default): a part switched off is not tested and keeps
+  /// its strike state until it is tested again.
+  void set_part_active(std::size_t k, bool active);
+  /// Part k is known to be clear of the ownship (its distance was measured): its contact episode,
+  /// if any, is over (a later contact is a new strike).
+  void mark_clear(std::size_t k) { in_strike_.at(k) = false; }
+  /// Whether part k was striking at its last test.
+  bool part_striking(std::size_t k) const { return in_strike_.at(k); }
 
   const std::vector<BoomStrike>& strikes() const { return strikes_; }
   bool striking() const;
@@ -190,6 +213,7 @@ class BoomStrikeMonitor : public StepObserver {
   std::vector<bool> in_strike_;
   std::vector<bool> parked_;
   std::vector<bool> ignored_;  ///< the narrow-phase switch as set (setIgnoreCollisionCheck)
+  std::vector<bool> part_active_;
   bool active_ = true;
   void update_ignore(std::size_t k);
   std::vector<BoomStrike> strikes_;

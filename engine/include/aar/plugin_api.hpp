@@ -51,9 +51,9 @@ struct PluginContext {
   std::string uarrsi_source{};              ///< where it comes from, for messages ("" = not known)
   std::optional<Vec3> p_TB_boom_pivot_m{};  ///< the boom pivot from the tanker CG [m], TB, if known
   std::string boom_pivot_source{};          ///< where it comes from, for messages
-  /// The ownship's mesh and the convex-hull compound its Bullet body collides with (both null
-  /// when its aircraft file names no mesh: then there is no boom-strike detection). The body is
-  /// in the collision group kCollisionOwnship (mesh_collision.hpp).
+  /// The ownship's mesh and its convex-hull compound in the axes of its Bullet body (the
+  /// principal frame P), both null when its aircraft file names no mesh: then there is no
+  /// boom-strike detection. The body itself does not collide in the World.
   const MeshAsset* ownship_mesh = nullptr;
   const MeshCompoundShape* ownship_shape = nullptr;
 };

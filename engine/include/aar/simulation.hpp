@@ -90,7 +90,7 @@ class Simulation {
   PluginLibrary::InstancePtr probe_boom_{nullptr, [](PluginInstance*) {}};
   nlohmann::ordered_json trim_summary_;
   Vec3 p_TB_contact_ = Vec3::Zero();
-  const MeshCompoundShape* ownship_shape_ = nullptr;  ///< owned by the ownship's RigidBody
+  std::unique_ptr<MeshCompoundShape> ownship_shape_;  ///< the ownship's mesh hulls (or null)
   std::optional<std::string> ownship_mesh_file_;
 };
 

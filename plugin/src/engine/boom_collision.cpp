@@ -1,7 +1,13 @@
 #include "aar/boom/boom_collision.hpp"
 
+#include <BulletCollision/BroadphaseCollision/btDbvtBroadphase.h>
+#include <BulletCollision/CollisionDispatch/btCollisionDispatcher.h>
 #include <BulletCollision/CollisionDispatch/btCollisionObject.h>
-#include <BulletDynamics/Dynamics/btDiscreteDynamicsWorld.h>
+#include <BulletCollision/CollisionDispatch/btCollisionWorld.h>
+#include <BulletCollision/CollisionDispatch/btDefaultCollisionConfiguration.h>
+#include <BulletDynamics/Dynamics/btRigidBody.h>
+
+#include <cmath>
 
 #include "aar/bullet_conversions.hpp"
 
@@ -22,16 +28,33 @@ BoomCollision::BoomCollision(World& world, const MeshAsset& boom_mesh, const Rig
                              const MeshCompoundShape& ownship_shape, const Vec3& p_OB_uarrsi_m,
                              EventLog* log, const BoomStrikeParams& params,
                              int check_every_n_substeps)
-    : world_(world), check_every_(check_every_n_substeps < 1 ? 1 : check_every_n_substeps) {
+    : world_(world),
+      check_every_(check_every_n_substeps < 1 ? 1 : check_every_n_substeps),
+      ownship_(ownship),
+      ownship_shape_(ownship_shape) {
   // Shapes in BB axes from the pivot (tube) or from the telescope's full-extension origin
   // (telescope and nozzle head, which move by x along BB x): the objects' frames are BB.
-  tube_shape_ = make_hull_compound(boom_mesh, boom_tube_parts(boom_mesh));
-  telescope_shape_ = make_hull_compound(boom_mesh, boom_telescope_parts(boom_mesh));
+  // The tube and the telescope in slabs of at most 3 m (HullParams::max_child_length_m).
+  HullParams slabs;
+  slabs.max_child_length_m = 3.0;
+  tube_shape_ = make_hull_compound(boom_mesh, boom_tube_parts(boom_mesh), Mat3::Identity(),
+                                   Vec3::Zero(), slabs);
+  telescope_shape_ = make_hull_compound(boom_mesh, boom_telescope_parts(boom_mesh),
+                                        Mat3::Identity(), Vec3::Zero(), slabs);
   nozzle_shape_ = make_hull_compound(boom_mesh, boom_nozzle_parts(boom_mesh));
   tube_ = make_object(tube_shape_.get());
   telescope_ = make_object(telescope_shape_.get());
   nozzle_ = make_object(nozzle_shape_.get());
-  btCollisionWorld& bw = world_.bullet();
+  config_ = small_collision_configuration();
+  dispatcher_ = std::make_unique<btCollisionDispatcher>(config_.get());
+  broadphase_ = std::make_unique<btDbvtBroadphase>();
+  cw_ = std::make_unique<btCollisionWorld>(dispatcher_.get(), broadphase_.get(), config_.get());
+  btCollisionWorld& bw = *cw_;
+  // The ownship's stand-in: its hulls at its body's pose (set at every check).
+  ownship_object_ = make_object(const_cast<MeshCompoundShape*>(&ownship_shape));
+  sync_ownship();
+  bw.addCollisionObject(ownship_object_.get(), kCollisionOwnship,
+                        collision_mask(kCollisionOwnship));
   add_collision_object(bw, *tube_, kCollisionBoomTube);
   add_collision_object(bw, *telescope_, kCollisionBoomTelescope);
   add_collision_object(bw, *nozzle_, kCollisionBoomTelescope);
@@ -46,20 +69,39 @@ BoomCollision::BoomCollision(World& world, const MeshAsset& boom_mesh, const Rig
   parts[2].object = nozzle_.get();
   parts[2].p_local_tip = p_BB_nozzle;
   parts[2].reach_m = shape_reach(*nozzle_shape_, p_BB_nozzle);
+  clearance_.resize(3);
+  const MeshCompoundShape* shapes[3] = {tube_shape_.get(), telescope_shape_.get(),
+                                        nozzle_shape_.get()};
+  for (int k = 0; k < 3; ++k) {
+    clearance_[k].radius_m = shape_reach(*shapes[k], Vec3::Zero());
+  }
   // The ownship's Bullet body lives in its principal frame P.
   const Vec3 p_P_uarrsi = ownship.principal().R_OB_P.transpose() * p_OB_uarrsi_m;
-  monitor_ = std::make_unique<BoomStrikeMonitor>(bw, ownship.bullet(), &ownship_shape, p_P_uarrsi,
+  monitor_ = std::make_unique<BoomStrikeMonitor>(bw, *ownship_object_, &ownship_shape, p_P_uarrsi,
                                                  std::move(parts), log, params);
 }
 
 BoomCollision::~BoomCollision() {
-  btCollisionWorld& bw = world_.bullet();
-  bw.removeCollisionObject(nozzle_.get());
-  bw.removeCollisionObject(telescope_.get());
-  bw.removeCollisionObject(tube_.get());
+  cw_->removeCollisionObject(nozzle_.get());
+  cw_->removeCollisionObject(telescope_.get());
+  cw_->removeCollisionObject(tube_.get());
+  cw_->removeCollisionObject(ownship_object_.get());
+}
+
+void BoomCollision::sync_ownship() {
+  const btRigidBody& b = ownship_.bullet();
+  ownship_object_->setWorldTransform(b.getWorldTransform());
+  ownship_object_->setInterpolationWorldTransform(b.getWorldTransform());
+  ownship_object_->setInterpolationLinearVelocity(b.getLinearVelocity());
+  ownship_object_->setInterpolationAngularVelocity(b.getAngularVelocity());
 }
 
 void BoomCollision::place(const BoomPoseW& pose) {
+  const bool check = placements_ % check_every_ == 0;
+  ++placements_;
+  monitor_->set_active(check);
+  if (!check) return;  // nothing is tested in this substep: nothing needs to be where it is
+  sync_ownship();
   const Vec3 p_W_telescope = pose.p_W_pivot_m + pose.R_W_BB * Vec3(pose.x_m, 0.0, 0.0);
   // The telescope frame's origin moves with the pivot, turns with BB and slides by x_dot.
   const Vec3 v_W_telescope = pose.v_W_pivot_mps +
@@ -75,12 +117,61 @@ void BoomCollision::place(const BoomPoseW& pose) {
   put(*telescope_, p_W_telescope, v_W_telescope);
   put(*nozzle_, p_W_telescope, v_W_telescope);
   // The ownship and the boom are now both at the substep's start: decide the parking here.
-  monitor_->set_active(placements_ % check_every_ == 0);
-  ++placements_;
   monitor_->park_parts_in_receptacle();
+  // Which parts need the narrow phase: those not provably clear of the ownship.
+  constexpr double kSafety_m = 0.05;
+  const btTransform& T_W_own = ownship_object_->getWorldTransform();
+  const btTransform T_own_W = T_W_own.inverse();
+  btCollisionObject* objects[3] = {tube_.get(), telescope_.get(), nozzle_.get()};
+  bool any_test = false;
+  for (std::size_t k = 0; k < 3; ++k) {
+    if (monitor_->parked(k)) continue;  // in the receptacle: nothing it touches counts
+    Clearance& c = clearance_[k];
+    const btTransform T_own_part = T_own_W * objects[k]->getWorldTransform();
+    if (monitor_->part_striking(k)) {
+      // In a strike: the narrow phase says when it ends (a distance would only repeat it).
+      monitor_->set_part_active(k, true);
+      ++narrow_phase_tests_;
+      any_test = true;
+      continue;
+    }
+    if (c.clearance_m > 0.0) {
+      const btVector3 dt = T_own_part.getOrigin() - c.T_own_part.getOrigin();
+      const btQuaternion dq = T_own_part.getRotation() * c.T_own_part.getRotation().inverse();
+      const double angle = dq.getAngleShortestPath();
+      const double moved = dt.length() + 2.0 * std::sin(0.5 * angle) * c.radius_m;
+      if (moved < c.clearance_m - kSafety_m) {
+        monitor_->set_part_active(k, false);  // still provably clear
+        continue;
+      }
+    }
+    const double d =
+        compound_distance(*static_cast<const btCompoundShape*>(objects[k]->getCollisionShape()),
+                          objects[k]->getWorldTransform(), ownship_shape_, T_W_own);
+    ++distance_evaluations_;
+    c.clearance_m = d > kSafety_m ? d : 0.0;
+    c.T_own_part = T_own_part;
+    const bool test = d <= kSafety_m;
+    if (test) {
+      ++narrow_phase_tests_;
+    } else {
+      monitor_->mark_clear(k);
+    }
+    monitor_->set_part_active(k, test);
+    any_test = any_test || test;
+  }
+  // The collision detection of this world, at the substep's start, only when a part needs it.
+  tested_ = any_test;
+  if (any_test) {
+    cw_->performDiscreteCollisionDetection();
+  }
 }
 
 bool BoomCollision::check(double t_start_s) {
+  if (!tested_) {
+    return false;  // no pair was tested in this substep: nothing new
+  }
+  tested_ = false;
   monitor_->check(t_start_s);
   return monitor_->new_strike();
 }

@@ -210,6 +210,8 @@ class BoomPlugin final : public aar::PluginInstance, public aar::StepObserver {
     summary["boom_strikes"] = collision_ ? collision_->strikes().size() : 0;
     if (collision_) {
       summary["boom_receptacle_contacts"] = collision_->monitor().receptacle_contacts();
+      summary["boom_strike_distance_evaluations"] = collision_->distance_evaluations();
+      summary["boom_strike_narrow_phase_tests"] = collision_->narrow_phase_tests();
     }
     const aar::boom::BoomGeometry& g = params_.geometry;
     summary["boom_geometry"] = {

@@ -2,7 +2,10 @@
 /// @file boom_collision.hpp
 /// The boom's collision objects and boom-strike detection in a run, for either boom model.
 ///
-/// Three Bullet collision objects carry the convex hulls of the boom mesh's parts
+/// The detection has a Bullet collision world of its own (not the World's, whose bodies it would
+/// slow down in every substep with broad-phase updates of four fast-moving objects): an ownship
+/// object carrying its mesh hulls, placed at the ownship body's pose at each check, and three
+/// collision objects with the convex hulls of the boom mesh's parts
 /// (make_hull_compound): the fixed tube (`tube`, `ruddevator_*`), the telescope (`telescope`) and
 /// the nozzle head (`nozzle*`, its own object so that the strike monitor can park it while it sits
 /// in the receptacle). They are not bodies: they follow the boom's pose, which the boom model
@@ -13,7 +16,12 @@
 /// groups (never the tanker nor each other). A BoomStrikeMonitor reads the contacts after every
 /// checked substep; `check` reports whether a strike began. The check may run in one substep out
 /// of n (the `strike.check_rate_hz` of the boom section): between checks the boom-ownship pairs
-/// are switched off in the narrow phase, which is then the only cost that matters.
+/// are switched off in the narrow phase, which is then the only cost that matters. And a part
+/// that is provably clear of the ownship is not tested at all: at a check, its clearance (GJK
+/// distance of the hulls, compound_distance) is computed, and until the relative motion of the
+/// part in the ownship's frame since then (|dt| + 2 sin(angle / 2) r_max) could have used up the
+/// clearance less a 5 cm safety, it is neither measured again nor tested: latched, the tube and
+/// telescope sit still above the crown and cost nothing.
 
 #include <memory>
 #include <vector>
@@ -39,9 +47,9 @@ struct BoomPoseW {
 
 class BoomCollision {
  public:
-  /// `boom_mesh`: the boom's parts (BB axes from the pivot, at full extension). `ownship` must
-  /// already collide with `ownship_shape` in the group kCollisionOwnship. `p_OB_uarrsi_m`: the
-  /// receptacle from the ownship's CG. Strikes go to `log`. Adds the three objects to `world`.
+  /// `boom_mesh`: the boom's parts (BB axes from the pivot, at full extension). `ownship_shape`:
+  /// the ownship's hulls in the axes of its Bullet body (principal frame P). `p_OB_uarrsi_m`: the
+  /// receptacle from the ownship's CG. Strikes go to `log`. `world` gives the clock only.
   /// `check_every_n_substeps` >= 1: the narrow phase runs (and strikes are looked for) in one
   /// substep out of n, the first included.
   BoomCollision(World& world, const MeshAsset& boom_mesh, const RigidBody& ownship,
@@ -61,12 +69,39 @@ class BoomCollision {
   const BoomStrikeMonitor& monitor() const { return *monitor_; }
 
  private:
+  void sync_ownship();
+
   World& world_;
+  std::unique_ptr<btCollisionConfiguration> config_;
+  std::unique_ptr<btCollisionDispatcher> dispatcher_;
+  std::unique_ptr<btBroadphaseInterface> broadphase_;
+  std::unique_ptr<btCollisionWorld> cw_;  ///< the detection's own collision world
+  std::unique_ptr<btCollisionObject> ownship_object_;
   std::unique_ptr<MeshCompoundShape> tube_shape_, telescope_shape_, nozzle_shape_;
   std::unique_ptr<btCollisionObject> tube_, telescope_, nozzle_;
   std::unique_ptr<BoomStrikeMonitor> monitor_;
   int check_every_ = 1;
   long long placements_ = 0;
+  const RigidBody& ownship_;
+  const MeshCompoundShape& ownship_shape_;
+  /// Per part (tube, telescope, nozzle): the clearance to the ownship [m] found at the last
+  /// distance evaluation, the part's pose in the ownship's frame then, and the largest distance
+  /// of any of its points from its frame's origin [m] (for the motion bound).
+  struct Clearance {
+    double clearance_m = 0.0;  ///< 0: unknown or touching (test it)
+    btTransform T_own_part;
+    double radius_m = 0.0;
+  };
+  std::vector<Clearance> clearance_;
+  long long distance_evaluations_ = 0;
+  bool tested_ = false;  ///< the narrow phase ran at this substep's start
+  long long narrow_phase_tests_ = 0;
+
+ public:
+  /// How often the clearance was computed, and how often a part went through the narrow phase
+  /// (both since construction): the cost of the detection.
+  long long distance_evaluations() const { return distance_evaluations_; }
+  long long narrow_phase_tests() const { return narrow_phase_tests_; }
 };
 
 /// The BB pose of the constraint boom from its tube body's transform (origin at the tube's CG,
