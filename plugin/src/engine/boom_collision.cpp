@@ -50,7 +50,8 @@ BoomCollision::BoomCollision(World& world, const MeshAsset& boom_mesh, const Rig
   broadphase_ = std::make_unique<btDbvtBroadphase>();
   cw_ = std::make_unique<btCollisionWorld>(dispatcher_.get(), broadphase_.get(), config_.get());
   btCollisionWorld& bw = *cw_;
-  // The ownship's stand-in: its hulls at its body's pose (set at every check).
+  // The ownship's stand-in: its hulls at its body's pose (set at every check). Bullet takes a
+  // non-const shape but only reads it in collision queries.
   ownship_object_ = make_object(const_cast<MeshCompoundShape*>(&ownship_shape));
   sync_ownship();
   bw.addCollisionObject(ownship_object_.get(), kCollisionOwnship,
