@@ -8,15 +8,14 @@
 /// collision objects with the convex hulls of the boom mesh's parts
 /// (make_hull_compound): the fixed tube (`tube`, `ruddevator_*`), the telescope (`telescope`) and
 /// the nozzle head (`nozzle*`, its own object so that the strike monitor can park it while it sits
-/// in the receptacle). They are not bodies: they follow the boom's pose, which the boom model
-/// gives at the start of every substep (the analytical model from its coordinates, the constraint
-/// model from its Bullet bodies), so that Bullet's collision detection in that substep sees the
-/// boom and the ownship at the same instant. They carry CF_NO_CONTACT_RESPONSE (contacts are
-/// detected, never resolved: a strike disconnects, it does not bounce) and the boom collision
-/// groups (never the tanker nor each other). A BoomStrikeMonitor reads the contacts after every
-/// checked substep; `check` reports whether a strike began. The check may run in one substep out
-/// of n (the `strike.check_rate_hz` of the boom section): between checks the boom-ownship pairs
-/// are switched off in the narrow phase, which is then the only cost that matters. And a part
+/// in the receptacle). They are not bodies: at the start of a checked substep they are put where
+/// the boom model says the boom is (the analytical model from its coordinates, the constraint
+/// model from its Bullet bodies) and the ownship object where its body is, so that the detection
+/// sees both at the same instant. They carry CF_NO_CONTACT_RESPONSE (contacts are detected, never
+/// resolved: a strike disconnects, it does not bounce) and the boom collision groups (never each
+/// other). A BoomStrikeMonitor reads the contacts after a checked substep; `check` reports
+/// whether a strike began. The check runs in one substep out of n (the `strike.check_rate_hz`
+/// of the boom section); nothing is touched in between. And a part
 /// that is provably clear of the ownship is not tested at all: at a check, its clearance (GJK
 /// distance of the hulls, compound_distance) is computed, and until the relative motion of the
 /// part in the ownship's frame since then (|dt| + 2 sin(angle / 2) r_max) could have used up the
