@@ -270,15 +270,15 @@ AircraftParams read(const YamlFile& file) {
   }
   // --- points ------------------------------------------------------------------------------------
   {
-    // With a mesh the whole section may be left out (an empty map stands in for it).
-    const YamlMap pt = p.mesh && !root.has("points")
-                           ? YamlMap(YAML::Node(YAML::NodeType::Map), "points", root.source_of())
-                           : root.map("points");
+    // With a mesh a section may be left out: an empty map stands in for it.
+    auto map_or_empty = [&](const YamlMap& parent, const std::string& key) {
+      return p.mesh && !parent.has(key)
+                 ? YamlMap(YAML::Node(YAML::NodeType::Map), parent.key_path(key), root.source_of())
+                 : parent.map(key);
+    };
+    const YamlMap pt = map_or_empty(root, "points");
     p.p_OB_uarrsi_m = point(pt, unit_key(pt, "p_OB_uarrsi", "m"), "uarrsi");
-    const std::string ws_key = unit_key(pt, "wake_sampling_OB", "m");
-    const YamlMap ws = p.mesh && !pt.has(ws_key) ? YamlMap(YAML::Node(YAML::NodeType::Map),
-                                                           pt.key_path(ws_key), root.source_of())
-                                                 : pt.map(ws_key);
+    const YamlMap ws = map_or_empty(pt, unit_key(pt, "wake_sampling_OB", "m"));
     for (const std::string& name : kWakePoints) {
       p.wake_sampling_OB_m.push_back({name, point(ws, name, name)});
     }

@@ -245,7 +245,6 @@ void Simulation::build_ownship() {
     EventLog probe_events;
     PluginContext ctx = plugin_context(aircraft, probe_series, probe_events);
     // The probe never steps: it needs no collision objects.
-    ctx.ownship_mesh = nullptr;
     ctx.ownship_shape = nullptr;
     probe_boom_ = boom_library_->create(ctx);
     p_TB_contact_ = probe_boom_->contact_point_TB().value_or(default_contact_point_TB());
@@ -358,7 +357,6 @@ PluginContext Simulation::plugin_context(const AircraftParams& aircraft, TimeSer
                         : "the aircraft file " + aircraft.source_file + " (points.p_OB_uarrsi_m)",
                     std::nullopt,
                     "",
-                    aircraft.mesh.get(),
                     ownship_shape_.get()};
   if (spec_.tanker && spec_.tanker->mesh) {
     ctx.p_TB_boom_pivot_m = tanker_geometry(*spec_.tanker->mesh).p_TB_boom_pivot;
@@ -476,9 +474,6 @@ void Simulation::write_summary(nlohmann::ordered_json& summary) const {
   }
   if (boom_) {
     boom_->write_summary(summary);  // adds assets.boom_mesh, boom_geometry
-    if (summary.contains("assets") && summary["assets"].contains("boom_mesh")) {
-      summary["assets"]["boom_mesh"] = absolute(summary["assets"]["boom_mesh"].get<std::string>());
-    }
   }
 }
 

@@ -30,7 +30,6 @@
 
 namespace aar {
 
-struct MeshAsset;
 class MeshCompoundShape;
 
 /// What the engine gives a plugin when it creates it. Every reference outlives the plugin instance.
@@ -51,10 +50,9 @@ struct PluginContext {
   std::string uarrsi_source{};              ///< where it comes from, for messages ("" = not known)
   std::optional<Vec3> p_TB_boom_pivot_m{};  ///< the boom pivot from the tanker CG [m], TB, if known
   std::string boom_pivot_source{};          ///< where it comes from, for messages
-  /// The ownship's mesh and its convex-hull compound in the axes of its Bullet body (the
-  /// principal frame P), both null when its aircraft file names no mesh: then there is no
-  /// boom-strike detection. The body itself does not collide in the World.
-  const MeshAsset* ownship_mesh = nullptr;
+  /// The ownship's convex-hull compound (from its mesh) in the axes of its Bullet body (the
+  /// principal frame P), null when its aircraft file names no mesh: then there is no boom-strike
+  /// detection. The body itself does not collide in the World.
   const MeshCompoundShape* ownship_shape = nullptr;
 };
 

@@ -24,12 +24,11 @@ std::unique_ptr<btCollisionObject> make_object(btCollisionShape* shape) {
 
 }  // namespace
 
-BoomCollision::BoomCollision(World& world, const MeshAsset& boom_mesh, const RigidBody& ownship,
+BoomCollision::BoomCollision(const MeshAsset& boom_mesh, const RigidBody& ownship,
                              const MeshCompoundShape& ownship_shape, const Vec3& p_OB_uarrsi_m,
                              EventLog* log, const BoomStrikeParams& params,
                              int check_every_n_substeps)
-    : world_(world),
-      check_every_(check_every_n_substeps < 1 ? 1 : check_every_n_substeps),
+    : check_every_(check_every_n_substeps < 1 ? 1 : check_every_n_substeps),
       ownship_(ownship),
       ownship_shape_(ownship_shape) {
   // Shapes in BB axes from the pivot (tube) or from the telescope's full-extension origin

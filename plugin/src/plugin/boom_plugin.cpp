@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <limits>
 #include <map>
 #include <memory>
@@ -222,7 +223,9 @@ class BoomPlugin final : public aar::PluginInstance, public aar::StepObserver {
         {"telescope_travel_m", g.telescope_travel_m},
         {"pivot_TB_m", {g.p_TB_pivot_m.x(), g.p_TB_pivot_m.y(), g.p_TB_pivot_m.z()}}};
     if (spec_.mesh) {
-      summary["assets"]["boom_mesh"] = spec_.mesh->file;
+      // Absolute, so that `boomsim replay RUN_DIR` finds it from anywhere.
+      summary["assets"]["boom_mesh"] =
+          std::filesystem::absolute(spec_.mesh->file).lexically_normal().string();
     }
     if (spec_.model == BoomModel::kConstraint) {
       summary["boom_joint_vs_shadow_exact_rms_rel"] = exact_rms_.to_json();
@@ -254,8 +257,7 @@ class BoomPlugin final : public aar::PluginInstance, public aar::StepObserver {
     const double per_check = 1.0 / (spec_.strike_check_rate_hz * world_.fixed_dt_s());
     const int n = std::max(1, static_cast<int>(std::lround(per_check)));
     collision_ = std::make_unique<aar::boom::BoomCollision>(
-        world_, *spec_.mesh, ownship_, *ctx.ownship_shape, params_.geometry.p_OB_uarrsi_m, &events_,
-        sp, n);
+        *spec_.mesh, ownship_, *ctx.ownship_shape, params_.geometry.p_OB_uarrsi_m, &events_, sp, n);
     std::function<aar::boom::BoomPoseW()> pose;
     if (action_) {
       // The analytical boom: its coordinates (at the UARRSI when latched, else nominal) on the

@@ -48,10 +48,10 @@ class BoomCollision {
  public:
   /// `boom_mesh`: the boom's parts (BB axes from the pivot, at full extension). `ownship_shape`:
   /// the ownship's hulls in the axes of its Bullet body (principal frame P). `p_OB_uarrsi_m`: the
-  /// receptacle from the ownship's CG. Strikes go to `log`. `world` gives the clock only.
+  /// receptacle from the ownship's CG. Strikes go to `log`.
   /// `check_every_n_substeps` >= 1: the narrow phase runs (and strikes are looked for) in one
   /// substep out of n, the first included.
-  BoomCollision(World& world, const MeshAsset& boom_mesh, const RigidBody& ownship,
+  BoomCollision(const MeshAsset& boom_mesh, const RigidBody& ownship,
                 const MeshCompoundShape& ownship_shape, const Vec3& p_OB_uarrsi_m, EventLog* log,
                 const BoomStrikeParams& params = {}, int check_every_n_substeps = 1);
   ~BoomCollision();
@@ -70,7 +70,6 @@ class BoomCollision {
  private:
   void sync_ownship();
 
-  World& world_;
   std::unique_ptr<btCollisionConfiguration> config_;
   std::unique_ptr<btCollisionDispatcher> dispatcher_;
   std::unique_ptr<btBroadphaseInterface> broadphase_;
