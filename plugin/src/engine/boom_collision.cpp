@@ -96,11 +96,14 @@ void BoomCollision::sync_ownship() {
   ownship_object_->setInterpolationAngularVelocity(b.getAngularVelocity());
 }
 
-void BoomCollision::place(const BoomPoseW& pose) {
+bool BoomCollision::begin_substep() {
   const bool check = placements_ % check_every_ == 0;
   ++placements_;
   monitor_->set_active(check);
-  if (!check) return;  // nothing is tested in this substep: nothing needs to be where it is
+  return check;
+}
+
+void BoomCollision::place(const BoomPoseW& pose) {
   sync_ownship();
   const Vec3 p_W_telescope = pose.p_W_pivot_m + pose.R_W_BB * Vec3(pose.x_m, 0.0, 0.0);
   // The telescope frame's origin moves with the pivot, turns with BB and slides by x_dot.

@@ -117,7 +117,8 @@ class BoomCollisionAction final : public aar::Action {
       : c_(c), pose_(std::move(pose)) {}
   void apply(const aar::SubstepContext& ctx) override {
     (void)ctx;
-    c_->place(pose_());
+    // The pose is worked out only for a substep that is checked.
+    if (c_->begin_substep()) c_->place(pose_());
   }
   std::string_view name() const override { return "boom_collision"; }
 

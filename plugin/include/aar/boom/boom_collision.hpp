@@ -58,9 +58,12 @@ class BoomCollision {
   BoomCollision(const BoomCollision&) = delete;
   BoomCollision& operator=(const BoomCollision&) = delete;
 
-  /// Puts the boom's objects at `pose` (call at the start of a substep, from an action), with the
-  /// pose's velocities (for the strike's relative speed).
+  /// Puts the boom's objects at `pose` (at the start of a substep that begin_substep() said is
+  /// checked), with the pose's velocities (for the strike's relative speed), and runs the check.
   void place(const BoomPoseW& pose);
+  /// Whether the coming substep is a checked one (and so needs place()); call once per substep,
+  /// before place(). Unchecked substeps switch the detection off and cost nothing more.
+  bool begin_substep();
   /// Scans the contacts of the substep that started at t_start_s; true if a strike began in it.
   bool check(double t_start_s);
 
