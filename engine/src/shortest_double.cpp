@@ -1,0 +1,282 @@
+#include "aar/shortest_double.hpp"
+
+#include <cstdint>
+#include <cstring>
+
+#include "shortest_double_table.hpp"
+
+namespace aar {
+namespace {
+
+using shortest_double_detail::kPow10Inv;
+using shortest_double_detail::kPow10InvMinK;
+using shortest_double_detail::U128Parts;
+
+__extension__ typedef unsigned __int128 u128;  // GCC/Clang; __extension__ keeps -Wpedantic quiet
+
+// The integer logarithms below are exact over the whole double range: the table generator
+// checks each against exact rational arithmetic.
+// floor(log10(2^q)) for q in [-1074, 971].
+int floor_log10_pow2(int q) {
+  return (q * 315653) >> 20;
+}
+// floor(log10(3/4 * 2^q)) for q in [-1074, 971].
+int floor_log10_three_quarters_pow2(int q) {
+  return (q * 1262611 - 524031) >> 22;
+}
+// floor(log2(10^k)) for k in [-292, 324].
+int floor_log2_pow10(int k) {
+  return (k * 1741647) >> 19;
+}
+
+// Round to odd of (g * cp) / 2^128: the integer part, with its lowest bit set if the fraction is
+// not zero. g is the 128-bit upper approximation of a power of ten (relative error < 2^-127) and
+// cp < 2^59, so the product exceeds the exact one by less than 2^-69 units. The fraction is judged
+// by its first 64 bits: an exact result keeps them zero, and Schubfach's analysis shows that the
+// fraction of an inexact one is never as small as 2^-63 (nor within 2^-63 of the next integer)
+// for any double, so the integer part and the odd bit are those of the exact value.
+std::uint64_t round_to_odd(const U128Parts& g, std::uint64_t cp) {
+  const u128 lo = static_cast<u128>(g.lo) * cp;
+  const u128 hi = static_cast<u128>(g.hi) * cp;
+  const u128 mid = static_cast<u128>(static_cast<std::uint64_t>(hi)) + (lo >> 64);
+  const std::uint64_t integer =
+      static_cast<std::uint64_t>(hi >> 64) + static_cast<std::uint64_t>(mid >> 64);
+  const std::uint64_t fraction = static_cast<std::uint64_t>(mid);
+  return integer | (fraction != 0 ? 1u : 0u);
+}
+
+constexpr std::uint64_t kPow10[] = {1ull,
+                                    10ull,
+                                    100ull,
+                                    1000ull,
+                                    10000ull,
+                                    100000ull,
+                                    1000000ull,
+                                    10000000ull,
+                                    100000000ull,
+                                    1000000000ull,
+                                    10000000000ull,
+                                    100000000000ull,
+                                    1000000000000ull,
+                                    10000000000000ull,
+                                    100000000000000ull,
+                                    1000000000000000ull,
+                                    10000000000000000ull,
+                                    100000000000000000ull,
+                                    1000000000000000000ull,
+                                    10000000000000000000ull};
+
+// Number of decimal digits of d >= 1.
+int digit_count(std::uint64_t d) {
+  const int bits = 64 - __builtin_clzll(d);
+  const int t = (bits * 1233) >> 12;  // floor(log10(2^bits)), or one less
+  return t + (d >= kPow10[t] ? 1 : 0);
+}
+
+constexpr char kDigitPairs[] =
+    "00010203040506070809101112131415161718192021222324252627282930313233343536373839"
+    "40414243444546474849505152535455565758596061626364656667686970717273747576777879"
+    "8081828384858687888990919293949596979899";
+
+void write_pair(char* p, std::uint32_t two_digits) {
+  std::memcpy(p, kDigitPairs + 2 * two_digits, 2);
+}
+
+// Writes exactly eight digits of x < 10^8 (leading zeros included) at p.
+void write_eight(char* p, std::uint32_t x) {
+  const std::uint32_t hi = x / 10000;
+  const std::uint32_t lo = x % 10000;
+  write_pair(p, hi / 100);
+  write_pair(p + 2, hi % 100);
+  write_pair(p + 4, lo / 100);
+  write_pair(p + 6, lo % 100);
+}
+
+// Writes the decimal digits of d (no leading zeros) so that the last one is at end[-1].
+void write_digits_backward(char* end, std::uint64_t d) {
+  while (d >= 100000000) {
+    end -= 8;
+    write_eight(end, static_cast<std::uint32_t>(d % 100000000));
+    d /= 100000000;
+  }
+  auto x = static_cast<std::uint32_t>(d);
+  while (x >= 100) {
+    end -= 2;
+    write_pair(end, x % 100);
+    x /= 100;
+  }
+  if (x >= 10) {
+    write_pair(end - 2, x);
+  } else {
+    end[-1] = static_cast<char>('0' + x);
+  }
+}
+
+// Writes the exact integer c * 2^q (an integer below 10^22) in `length` characters at p.
+char* write_exact_integer(char* p, std::uint64_t c, int q, int length) {
+  const u128 v = q >= 0 ? static_cast<u128>(c) << q : static_cast<u128>(c >> -q);
+  char* const end = p + length;
+  if ((v >> 64) == 0) {
+    write_digits_backward(end, static_cast<std::uint64_t>(v));
+  } else {
+    constexpr std::uint64_t k1e19 = 10000000000000000000ull;
+    const auto high = static_cast<std::uint64_t>(v / k1e19);
+    auto low = static_cast<std::uint64_t>(v % k1e19);
+    for (int i = 1; i <= 19; ++i) {
+      end[-i] = static_cast<char>('0' + low % 10);
+      low /= 10;
+    }
+    write_digits_backward(end - 19, high);
+  }
+  return end;
+}
+
+// The shortest decimal d * 10^exponent in the rounding interval of c * 2^q (c > 0), nearest to
+// it among the shortest, ties to even; d has no trailing zeros.
+struct Decimal {
+  std::uint64_t d;
+  int exponent;
+};
+
+Decimal shortest_decimal(std::uint64_t c, int q, bool irregular) {
+  // Scale by 10^-k so that the rounding interval is between 1 and 10 units wide: it then holds at
+  // most one multiple of 10 and at least one integer. Everything is in quarter units (4c).
+  const int k = irregular ? floor_log10_three_quarters_pow2(q) : floor_log10_pow2(q);
+  const int h = q + floor_log2_pow10(-k) + 1;  // in [1, 4]: the product's point is at bit 128
+  const U128Parts& g = kPow10Inv[k - kPow10InvMinK];
+  const std::uint64_t cb = c << 2;
+  const std::uint64_t cbl = irregular ? cb - 1 : cb - 2;  // the lower neighbour is closer at 2^52
+  const std::uint64_t cbr = cb + 2;
+  const std::uint64_t vb = round_to_odd(g, cb << h);
+  const std::uint64_t vbl = round_to_odd(g, cbl << h);
+  const std::uint64_t vbr = round_to_odd(g, cbr << h);
+  // Round-to-nearest-even reading: the interval's ends belong to it when c is even. With
+  // round-to-odd values an end compares correctly against a multiple of 4 by adding 1 when
+  // excluded.
+  const std::uint64_t excluded = c & 1;
+  const std::uint64_t s = vb >> 2;
+  const std::uint64_t sp10 = s / 10 * 10;
+  const std::uint64_t tp10 = sp10 + 10;
+  const bool sp10_in = vbl + excluded <= sp10 << 2;
+  const bool tp10_in = (tp10 << 2) + excluded <= vbr;
+  Decimal r;
+  if (sp10_in || tp10_in) {
+    // The only multiple of 10 in the interval: no other decimal has as few digits.
+    r = {(sp10_in ? sp10 : tp10) / 10, k + 1};
+  } else {
+    const std::uint64_t t = s + 1;
+    const bool s_in = vbl + excluded <= s << 2;
+    const bool t_in = (t << 2) + excluded <= vbr;
+    std::uint64_t d;
+    if (s_in != t_in) {
+      d = s_in ? s : t;
+    } else {
+      // Both in: the nearer to the value; 4s + 2 is the midpoint between s and t.
+      const std::uint64_t mid = (s << 2) + 2;
+      d = (vb < mid || (vb == mid && (s & 1) == 0)) ? s : t;
+    }
+    r = {d, k};
+  }
+  while (r.d % 10 == 0) {
+    r.d /= 10;
+    ++r.exponent;
+  }
+  return r;
+}
+
+}  // namespace
+
+char* to_chars_shortest(char* first, double v) noexcept {
+  std::uint64_t bits;
+  std::memcpy(&bits, &v, sizeof bits);
+  const bool negative = (bits >> 63) != 0;
+  const std::uint64_t fraction = bits & ((std::uint64_t{1} << 52) - 1);
+  const int biased_exponent = static_cast<int>((bits >> 52) & 0x7ff);
+  char* p = first;
+  if (negative) {
+    *p++ = '-';
+  }
+  if (biased_exponent == 0x7ff) {
+    std::memcpy(p, fraction != 0 ? "nan" : "inf", 3);
+    return p + 3;
+  }
+  if (biased_exponent == 0 && fraction == 0) {
+    *p = '0';
+    return p + 1;
+  }
+  std::uint64_t c;
+  int q;
+  if (biased_exponent == 0) {
+    c = fraction;
+    q = -1074;
+  } else {
+    c = fraction | (std::uint64_t{1} << 52);
+    q = biased_exponent - 1075;
+  }
+
+  Decimal dec;
+  if (q <= 0 && q >= -52 && (c & ((std::uint64_t{1} << -q) - 1)) == 0) {
+    // An integer below 2^53: its own digits, less trailing zeros, are the shortest (a decimal with
+    // fewer digits is at least 1 away, and the interval reaches at most 1/2).
+    dec = {c >> -q, 0};
+    while (dec.d % 10 == 0) {
+      dec.d /= 10;
+      ++dec.exponent;
+    }
+  } else {
+    dec = shortest_decimal(c, q, fraction == 0 && biased_exponent > 1);
+  }
+
+  const int n = digit_count(dec.d);
+  const int x = dec.exponent + n - 1;  // scientific exponent: d.ddd * 10^x
+  const int exponent_digits = (x >= 100 || x <= -100) ? 3 : 2;
+  const int scientific_length = n + (n > 1 ? 1 : 0) + 2 + exponent_digits;
+  if (x >= 0) {
+    if (x >= n - 1) {
+      // An integer in fixed notation: written with every digit of the exact value.
+      if (x + 1 <= scientific_length) {
+        return write_exact_integer(p, c, q, x + 1);
+      }
+    } else {
+      // d.ddd with the point inside: always shorter than scientific.
+      write_digits_backward(p + n + 1, dec.d);
+      std::memmove(p, p + 1, static_cast<std::size_t>(x + 1));
+      p[x + 1] = '.';
+      return p + n + 1;
+    }
+  } else if (n + 1 - x <= scientific_length) {
+    // 0.000ddd
+    const int zeros = -x - 1;
+    p[0] = '0';
+    p[1] = '.';
+    std::memset(p + 2, '0', static_cast<std::size_t>(zeros));
+    write_digits_backward(p + 2 + zeros + n, dec.d);
+    return p + 2 + zeros + n;
+  }
+  // Scientific: d[.ddd]e±XX[X]
+  write_digits_backward(p + n + 1, dec.d);
+  p[0] = p[1];
+  if (n > 1) {
+    p[1] = '.';
+    p += n + 1;
+  } else {
+    p += 1;
+  }
+  *p++ = 'e';
+  unsigned ax;
+  if (x < 0) {
+    *p++ = '-';
+    ax = static_cast<unsigned>(-x);
+  } else {
+    *p++ = '+';
+    ax = static_cast<unsigned>(x);
+  }
+  if (ax >= 100) {
+    *p++ = static_cast<char>('0' + ax / 100);
+    ax %= 100;
+  }
+  write_pair(p, ax);
+  return p + 2;
+}
+
+}  // namespace aar
