@@ -82,46 +82,51 @@ void write_pair(char* p, std::uint32_t two_digits) {
   std::memcpy(p, kDigitPairs + 2 * two_digits, 2);
 }
 
-// Writes exactly eight digits of x < 10^8 (leading zeros included) at p.
+// Writes exactly eight digits of x < 10^8 (leading zeros included) at p, all at once: the two
+// halves of four digits in 32-bit lanes, split into pairs in 16-bit lanes, then into digits in
+// bytes. No lane overflows: 9999 * 5243 < 2^26, 99 * 103 < 2^14.
 void write_eight(char* p, std::uint32_t x) {
-  const std::uint32_t hi = x / 10000;
-  const std::uint32_t lo = x % 10000;
-  write_pair(p, hi / 100);
-  write_pair(p + 2, hi % 100);
-  write_pair(p + 4, lo / 100);
-  write_pair(p + 6, lo % 100);
+  const std::uint64_t y = (x / 10000) | (static_cast<std::uint64_t>(x % 10000) << 32);
+  const std::uint64_t hundreds = ((y * 5243) >> 19) & 0x0000007f0000007full;  // lane / 100
+  const std::uint64_t pairs = hundreds | ((y - hundreds * 100) << 16);
+  const std::uint64_t tens = ((pairs * 103) >> 10) & 0x000f000f000f000full;  // lane / 10
+  std::uint64_t bytes = tens | ((pairs - tens * 10) << 8) | 0x3030303030303030ull;
+#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_BIG_ENDIAN__
+  bytes = __builtin_bswap64(bytes);
+#endif
+  std::memcpy(p, &bytes, 8);
+}
+
+// Writes the n digits of d (10^(n-1) <= d < 10^n, n <= 17) at p followed by 17 - n zeros: always
+// 17 characters, so that no length decides a branch.
+void write_seventeen(char* p, std::uint64_t d, int n) {
+  const std::uint64_t d17 = d * kPow10[17 - n];
+  const std::uint64_t first = d17 / 10000000000000000ull;
+  const std::uint64_t rest = d17 - first * 10000000000000000ull;
+  p[0] = static_cast<char>('0' + first);
+  write_eight(p + 1, static_cast<std::uint32_t>(rest / 100000000));
+  write_eight(p + 9, static_cast<std::uint32_t>(rest % 100000000));
 }
 
 // Writes the decimal digits of d (no leading zeros) so that the last one is at end[-1].
 void write_digits_backward(char* end, std::uint64_t d) {
-  while (d >= 100000000) {
-    end -= 8;
-    write_eight(end, static_cast<std::uint32_t>(d % 100000000));
-    d /= 100000000;
-  }
-  auto x = static_cast<std::uint32_t>(d);
-  while (x >= 100) {
-    end -= 2;
-    write_pair(end, x % 100);
-    x /= 100;
-  }
-  if (x >= 10) {
-    write_pair(end - 2, x);
-  } else {
-    end[-1] = static_cast<char>('0' + x);
-  }
+  do {
+    *--end = static_cast<char>('0' + d % 10);
+    d /= 10;
+  } while (d != 0);
 }
 
-// Writes the exact integer c * 2^q (an integer below 10^22) in `length` characters at p.
+// Writes the exact integer c * 2^q (an integer below 10^22) in `length` characters at p. Only
+// for integers above 2^53, whose shortest digits followed by zeros can differ from the value.
 char* write_exact_integer(char* p, std::uint64_t c, int q, int length) {
   const u128 v = q >= 0 ? static_cast<u128>(c) << q : static_cast<u128>(c >> -q);
   char* const end = p + length;
-  if ((v >> 64) == 0) {
-    write_digits_backward(end, static_cast<std::uint64_t>(v));
+  constexpr std::uint64_t k1e19 = 10000000000000000000ull;
+  const auto high = static_cast<std::uint64_t>(v / k1e19);
+  auto low = static_cast<std::uint64_t>(v % k1e19);
+  if (high == 0) {
+    write_digits_backward(end, low);
   } else {
-    constexpr std::uint64_t k1e19 = 10000000000000000000ull;
-    const auto high = static_cast<std::uint64_t>(v / k1e19);
-    auto low = static_cast<std::uint64_t>(v % k1e19);
     for (int i = 1; i <= 19; ++i) {
       end[-i] = static_cast<char>('0' + low % 10);
       low /= 10;
@@ -129,6 +134,26 @@ char* write_exact_integer(char* p, std::uint64_t c, int q, int length) {
     write_digits_backward(end - 19, high);
   }
   return end;
+}
+
+// Removes the trailing zeros of d (at most 15 of them) into the exponent.
+void strip_trailing_zeros(std::uint64_t* d, int* exponent) {
+  if (*d % 100000000 == 0) {
+    *d /= 100000000;
+    *exponent += 8;
+  }
+  if (*d % 10000 == 0) {
+    *d /= 10000;
+    *exponent += 4;
+  }
+  if (*d % 100 == 0) {
+    *d /= 100;
+    *exponent += 2;
+  }
+  if (*d % 10 == 0) {
+    *d /= 10;
+    *exponent += 1;
+  }
 }
 
 // The shortest decimal d * 10^exponent in the rounding interval of c * 2^q (c > 0), nearest to
@@ -163,6 +188,7 @@ Decimal shortest_decimal(std::uint64_t c, int q, bool irregular) {
   if (sp10_in || tp10_in) {
     // The only multiple of 10 in the interval: no other decimal has as few digits.
     r = {(sp10_in ? sp10 : tp10) / 10, k + 1};
+    strip_trailing_zeros(&r.d, &r.exponent);  // below 10^16: at most 15 zeros
   } else {
     const std::uint64_t t = s + 1;
     const bool s_in = vbl + excluded <= s << 2;
@@ -175,11 +201,7 @@ Decimal shortest_decimal(std::uint64_t c, int q, bool irregular) {
       const std::uint64_t mid = (s << 2) + 2;
       d = (vb < mid || (vb == mid && (s & 1) == 0)) ? s : t;
     }
-    r = {d, k};
-  }
-  while (r.d % 10 == 0) {
-    r.d /= 10;
-    ++r.exponent;
+    r = {d, k};  // not a multiple of 10: that would have been taken above
   }
   return r;
 }
@@ -192,17 +214,17 @@ char* to_chars_shortest(char* first, double v) noexcept {
   const bool negative = (bits >> 63) != 0;
   const std::uint64_t fraction = bits & ((std::uint64_t{1} << 52) - 1);
   const int biased_exponent = static_cast<int>((bits >> 52) & 0x7ff);
-  char* p = first;
-  if (negative) {
-    *p++ = '-';
-  }
-  if (biased_exponent == 0x7ff) {
+  if (biased_exponent == 0x7ff || (biased_exponent == 0 && fraction == 0)) {
+    char* p = first;
+    if (negative) {
+      *p++ = '-';
+    }
+    if (biased_exponent == 0) {
+      *p = '0';
+      return p + 1;
+    }
     std::memcpy(p, fraction != 0 ? "nan" : "inf", 3);
     return p + 3;
-  }
-  if (biased_exponent == 0 && fraction == 0) {
-    *p = '0';
-    return p + 1;
   }
   std::uint64_t c;
   int q;
@@ -219,64 +241,66 @@ char* to_chars_shortest(char* first, double v) noexcept {
     // An integer below 2^53: its own digits, less trailing zeros, are the shortest (a decimal with
     // fewer digits is at least 1 away, and the interval reaches at most 1/2).
     dec = {c >> -q, 0};
-    while (dec.d % 10 == 0) {
-      dec.d /= 10;
-      ++dec.exponent;
-    }
+    strip_trailing_zeros(&dec.d, &dec.exponent);  // below 2^53 < 10^16: at most 15 zeros
   } else {
     dec = shortest_decimal(c, q, fraction == 0 && biased_exponent > 1);
   }
 
+  // The text is put together in a scratch buffer, where fixed-size writes may run past its end,
+  // and then copied out whole.
+  char buf[64];
+  char* p = buf;
+  *p = '-';
+  p += negative ? 1 : 0;
   const int n = digit_count(dec.d);
   const int x = dec.exponent + n - 1;  // scientific exponent: d.ddd * 10^x
   const int exponent_digits = (x >= 100 || x <= -100) ? 3 : 2;
   const int scientific_length = n + (n > 1 ? 1 : 0) + 2 + exponent_digits;
-  if (x >= 0) {
-    if (x >= n - 1) {
-      // An integer in fixed notation: written with every digit of the exact value.
-      if (x + 1 <= scientific_length) {
-        return write_exact_integer(p, c, q, x + 1);
-      }
-    } else {
-      // d.ddd with the point inside: always shorter than scientific.
-      write_digits_backward(p + n + 1, dec.d);
-      std::memmove(p, p + 1, static_cast<std::size_t>(x + 1));
-      p[x + 1] = '.';
-      return p + n + 1;
-    }
-  } else if (n + 1 - x <= scientific_length) {
-    // 0.000ddd
-    const int zeros = -x - 1;
-    p[0] = '0';
-    p[1] = '.';
-    std::memset(p + 2, '0', static_cast<std::size_t>(zeros));
-    write_digits_backward(p + 2 + zeros + n, dec.d);
-    return p + 2 + zeros + n;
-  }
-  // Scientific: d[.ddd]e±XX[X]
-  write_digits_backward(p + n + 1, dec.d);
-  p[0] = p[1];
-  if (n > 1) {
-    p[1] = '.';
+  if (x >= 0 && x < n - 1) {
+    // ddd.ddd with the point inside: always shorter than scientific.
+    write_seventeen(p, dec.d, n);
+    std::memmove(p + x + 2, p + x + 1, 16);
+    p[x + 1] = '.';
     p += n + 1;
+  } else if (x < 0 && n + 1 - x <= scientific_length) {
+    // 0.ddd to 0.000ddd
+    std::memcpy(p, "0.000", 5);
+    write_seventeen(p + 1 - x, dec.d, n);
+    p += 1 - x + n;
+  } else if (x >= n - 1 && x + 1 <= scientific_length) {
+    // An integer in fixed notation (at most 22 digits): every digit of the exact value.
+    if (q <= 0) {
+      // Below 2^53, where the value is its shortest digits followed by zeros.
+      std::memset(p, '0', 24);
+      write_seventeen(p, dec.d, n);
+      p += x + 1;
+    } else {
+      p = write_exact_integer(p, c, q, x + 1);
+    }
   } else {
-    p += 1;
+    // Scientific: d[.ddd]e±XX[X]
+    write_seventeen(p + 1, dec.d, n);
+    p[0] = p[1];
+    p[1] = '.';
+    p += n > 1 ? n + 1 : 1;
+    *p++ = 'e';
+    unsigned ax;
+    if (x < 0) {
+      *p++ = '-';
+      ax = static_cast<unsigned>(-x);
+    } else {
+      *p++ = '+';
+      ax = static_cast<unsigned>(x);
+    }
+    if (ax >= 100) {
+      *p++ = static_cast<char>('0' + ax / 100);
+      ax %= 100;
+    }
+    write_pair(p, ax);
+    p += 2;
   }
-  *p++ = 'e';
-  unsigned ax;
-  if (x < 0) {
-    *p++ = '-';
-    ax = static_cast<unsigned>(-x);
-  } else {
-    *p++ = '+';
-    ax = static_cast<unsigned>(x);
-  }
-  if (ax >= 100) {
-    *p++ = static_cast<char>('0' + ax / 100);
-    ax %= 100;
-  }
-  write_pair(p, ax);
-  return p + 2;
+  std::memcpy(first, buf, kShortestDoubleMaxChars);
+  return first + (p - buf);
 }
 
 }  // namespace aar

@@ -28,7 +28,7 @@ std::string ours(double v) {
   std::memset(buf, '#', sizeof buf);
   char* const end = to_chars_shortest(buf, v);
   EXPECT_LE(static_cast<std::size_t>(end - buf), kShortestDoubleMaxChars);
-  EXPECT_EQ(end[0], '#') << "wrote past the returned end";
+  EXPECT_EQ(buf[kShortestDoubleMaxChars], '#') << "wrote past the room it may use";
   return std::string(buf, end);
 }
 

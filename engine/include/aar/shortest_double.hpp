@@ -24,8 +24,9 @@ namespace aar {
 /// Enough room for any text to_chars_shortest writes ("-2.2250738585072014e-308" is 24).
 constexpr std::size_t kShortestDoubleMaxChars = 24;
 
-/// Writes the shortest round-trip text of `v` at `first` (which must have room for
-/// kShortestDoubleMaxChars characters; no terminating NUL) and returns one past its last character.
+/// Writes the shortest round-trip text of `v` at `first` and returns one past its last character
+/// (no terminating NUL). `first` must have room for kShortestDoubleMaxChars characters: all of them
+/// may be written, and those after the returned end are unspecified.
 char* to_chars_shortest(char* first, double v) noexcept;
 
 }  // namespace aar
