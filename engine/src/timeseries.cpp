@@ -1,13 +1,13 @@
 #include "aar/timeseries.hpp"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <cstring>
 #include <limits>
 #include <stdexcept>
 
 #include "aar/output_file.hpp"
+#include "aar/shortest_double.hpp"
 
 namespace aar {
 namespace {
@@ -15,7 +15,7 @@ namespace {
 // Rows are handed to the sink in chunks of about this many bytes.
 constexpr std::size_t kStreamChunkBytes = 256 * 1024;
 
-// format_double into buf (at least 32 bytes); returns the length.
+// format_double into buf (at least kShortestDoubleMaxChars bytes); returns the length.
 std::size_t format_double_to(char* buf, double v) {
   if (std::isnan(v)) {
     std::memcpy(buf, "nan", 3);
@@ -33,8 +33,7 @@ std::size_t format_double_to(char* buf, double v) {
     buf[0] = '0';  // also folds -0 into 0, so that signs of zero never change the bytes
     return 1;
   }
-  const auto r = std::to_chars(buf, buf + 32, v);
-  return static_cast<std::size_t>(r.ptr - buf);
+  return static_cast<std::size_t>(to_chars_shortest(buf, v) - buf);
 }
 
 void update(TimeSeries::ColumnStats& s, double v) {
@@ -56,7 +55,7 @@ void update(TimeSeries::ColumnStats& s, double v) {
 }  // namespace
 
 std::string format_double(double v) {
-  char buf[32];
+  char buf[kShortestDoubleMaxChars];
   return std::string(buf, format_double_to(buf, v));
 }
 
@@ -166,6 +165,7 @@ void TimeSeries::append_header(std::string& out) const {
 }
 
 void TimeSeries::append_number(std::string& out, double v, LastText* last) {
+  static_assert(sizeof(last->text) >= kShortestDoubleMaxChars, "room for any number");
   std::uint64_t bits;
   std::memcpy(&bits, &v, sizeof bits);
   if (!last->valid || last->bits != bits) {

@@ -1,18 +1,17 @@
 #include "aar/wake_generator.hpp"
 
-#include <charconv>
 #include <cmath>
 
 #include "aar/atmosphere.hpp"
+#include "aar/shortest_double.hpp"
 #include "aar/units.hpp"
 
 namespace aar {
 namespace {
 
 std::string shortest(double v) {
-  char buf[64];
-  const auto r = std::to_chars(buf, buf + sizeof(buf), v);
-  return std::string(buf, r.ptr);
+  char buf[kShortestDoubleMaxChars];
+  return std::string(buf, to_chars_shortest(buf, v));
 }
 
 VortexCore core_of(const YamlMap& m) {

@@ -11,6 +11,7 @@
 #include <system_error>
 
 #include "aar/input_error.hpp"
+#include "aar/shortest_double.hpp"
 
 namespace aar {
 namespace {
@@ -104,9 +105,8 @@ bool fast_number(const char* first, const char* last, double* v) {
 }
 
 std::string shortest(double v) {
-  char buf[64];
-  const auto r = std::to_chars(buf, buf + sizeof(buf), v);
-  return std::string(buf, r.ptr);
+  char buf[kShortestDoubleMaxChars];
+  return std::string(buf, to_chars_shortest(buf, v));
 }
 
 class Parser {
