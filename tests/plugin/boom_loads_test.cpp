@@ -252,5 +252,77 @@ TEST(Ramp, FromInitToOneOverTRmp) {
   EXPECT_EQ(ramp(0.4, 0.0, 0.0), 1.0);  // no ramp
 }
 
+// ---- the geometry's rotations, worked out once --------------------------------------------------
+
+// An off-nominal geometry (azimuth, another elevation and theta_B), a moving tanker in a turn and
+// a moving, rolled ownship off the nominal nozzle point: nothing is zero that could hide an error.
+struct OffNominal {
+  BoomParams p;
+  TankerKinematics t;
+  OwnshipKinematics o;
+};
+OffNominal off_nominal(MomentModel moments) {
+  OffNominal c;
+  c.p.geometry.nominal_elevation_rad = 27.0 * kDeg;
+  c.p.geometry.nominal_azimuth_rad = 4.0 * kDeg;
+  c.p.geometry.theta_B_rad = -33.0 * kDeg;
+  c.p.options.moment_model = moments;
+  c.t.R_W_TB = dcm_321(0.3, 0.02, 0.25).transpose();
+  c.t.v_W_mps = c.t.R_W_TB * Vec3(150.0, 0.0, 0.0);
+  c.t.w_TB_radps = Vec3(0.0, 0.01, 0.04);
+  const Mat3 R_W_OB = c.t.R_W_TB * dcm_321(0.01, -0.03, 0.05).transpose();
+  c.o = ownship_with_uarrsi_at(c.p.geometry, p_TP_nozzle(c.p.geometry, 0.04, -0.03, 3.1),
+                               c.t.v_W_mps + Vec3(0.2, -0.1, 0.3), R_W_OB, Vec3(0.01, 0.02, -0.01));
+  return c;
+}
+
+TEST(GeometryRotations, AreTheNominalBoomFrameAndThePapersR2Prime) {
+  BoomGeometry g;
+  g.nominal_elevation_rad = 27.0 * kDeg;
+  g.nominal_azimuth_rad = 4.0 * kDeg;
+  g.theta_B_rad = -33.0 * kDeg;
+  const GeometryRotations rot = geometry_rotations(g);
+  // TP's x axis points up the nominal boom, from the nozzle to the pivot: forward, up (-z in TB)
+  // and, with the nozzle to the right, to the left (-y):
+  // (cos el cos az, -cos el sin az, -sin el) in TB components.
+  const double el = g.nominal_elevation_rad, az = g.nominal_azimuth_rad;
+  const Vec3 x_TP(std::cos(el) * std::cos(az), -std::cos(el) * std::sin(az), -std::sin(el));
+  EXPECT_LT((rot.R_TB_TP.col(0) - x_TP).norm(), 1e-15);
+  // TP's y is the tanker's lateral axis turned by the azimuth: no vertical part.
+  EXPECT_LT((rot.R_TB_TP.col(1) - Vec3(std::sin(az), std::cos(az), 0.0)).norm(), 1e-15);
+  EXPECT_LT((rot.R_TB_TP.transpose() * rot.R_TB_TP - Mat3::Identity()).norm(), 1e-15);
+  // R_OB_OR = R2'(theta_B) = dcm_2(theta_B) = [[c,0,-s],[0,1,0],[s,0,c]].
+  const double c = std::cos(g.theta_B_rad), s = std::sin(g.theta_B_rad);
+  Mat3 R2;
+  R2 << c, 0, -s, 0, 1, 0, s, 0, c;
+  EXPECT_EQ(rot.R_OB_OR, R2);
+}
+
+// The overloads taking the rotations are what AnalyticalBoom runs every substep; those taking only
+// the geometry are what the tests above check against closed forms. They must agree exactly, or
+// the substep would run a model the tests do not check.
+TEST(GeometryRotations, OverloadsGiveBitForBitTheSameLoads) {
+  for (MomentModel m : {MomentModel::kExact, MomentModel::kPaper}) {
+    const OffNominal c = off_nominal(m);
+    const GeometryRotations rot = geometry_rotations(c.p.geometry);
+    const BoomLoads a = latched_loads(c.p, c.t, c.o);
+    const BoomLoads b = latched_loads(c.p, rot, c.t, c.o);
+    ASSERT_GT(a.F_OB_N.norm(), 1e3);  // a real load, not zero == zero
+    EXPECT_EQ(a.F_OB_N, b.F_OB_N);
+    EXPECT_EQ(a.M_OB_Nm, b.M_OB_Nm);
+    EXPECT_EQ(a.R_OR_TR, b.R_OR_TR);
+    EXPECT_EQ(a.coordinates.theta_rad, b.coordinates.theta_rad);
+    EXPECT_EQ(a.coordinates.psi_dot_radps, b.coordinates.psi_dot_radps);
+    EXPECT_EQ(a.coordinates.elevation_rad, b.coordinates.elevation_rad);
+    EXPECT_EQ(a.coordinates.azimuth_rad, b.coordinates.azimuth_rad);
+    EXPECT_EQ(M_OB_paper(c.p.geometry, a.F_OR_N), M_OB_paper(c.p.geometry, rot, a.F_OR_N));
+    // And a boom whose rotations belong to another geometry does differ (the rotations are used).
+    BoomGeometry other = c.p.geometry;
+    other.nominal_azimuth_rad = 0.0;
+    const BoomLoads wrong = latched_loads(c.p, geometry_rotations(other), c.t, c.o);
+    EXPECT_GT((wrong.F_OB_N - a.F_OB_N).norm(), 1.0);
+  }
+}
+
 }  // namespace
 }  // namespace aar::boom

@@ -10,6 +10,10 @@ Mat3 R_TB_TP(const BoomGeometry& g) noexcept {
   return (dcm_2(g.nominal_elevation_rad) * dcm_3(-g.nominal_azimuth_rad)).transpose();
 }
 
+GeometryRotations geometry_rotations(const BoomGeometry& g) noexcept {
+  return {R_TB_TP(g), dcm_2(g.theta_B_rad)};
+}
+
 Mat3 R_TP_TR(double theta_rad, double psi_rad) noexcept {
   // Active rotation about TP's y by +theta (dcm_2(-theta) has the rotated axes as columns), then
   // about the pitched boom's z by -psi (dcm_3(psi)).
@@ -23,6 +27,11 @@ Vec3 p_TP_nozzle(const BoomGeometry& g, double theta_rad, double psi_rad, double
 
 BoomCoordinates coordinates_from_nozzle(const BoomGeometry& g, const Vec3& p_TP,
                                         const Vec3& v_TP) noexcept {
+  return coordinates_from_nozzle(g, geometry_rotations(g), p_TP, v_TP);
+}
+
+BoomCoordinates coordinates_from_nozzle(const BoomGeometry& g, const GeometryRotations& rot,
+                                        const Vec3& p_TP, const Vec3& v_TP) noexcept {
   BoomCoordinates q;
   const double L = p_TP.norm();
   q.length_m = L;
@@ -39,7 +48,7 @@ BoomCoordinates coordinates_from_nozzle(const BoomGeometry& g, const Vec3& p_TP,
   q.theta_dot_radps = v_TR.z() / (L * std::cos(q.psi_rad));
   q.psi_dot_radps = v_TR.y() / L;
   q.x_dot_mps = v_TR.x();
-  const Vec3 p_TB = R_TB_TP(g) * p_TP;
+  const Vec3 p_TB = rot.R_TB_TP * p_TP;
   q.elevation_rad = std::asin(std::clamp(p_TB.z() / L, -1.0, 1.0));
   q.azimuth_rad = std::atan2(p_TB.y(), -p_TB.x());
   return q;
@@ -47,20 +56,31 @@ BoomCoordinates coordinates_from_nozzle(const BoomGeometry& g, const Vec3& p_TP,
 
 UarrsiRelative uarrsi_relative(const BoomGeometry& g, const TankerKinematics& t,
                                const OwnshipKinematics& o) noexcept {
+  return uarrsi_relative(g, geometry_rotations(g), t, o);
+}
+
+UarrsiRelative uarrsi_relative(const BoomGeometry& g, const GeometryRotations& rot,
+                               const TankerKinematics& t, const OwnshipKinematics& o) noexcept {
   const Mat3 R_TB_W = t.R_W_TB.transpose();
   const Vec3 p_W_u = o.p_W_m + o.R_W_OB * g.p_OB_uarrsi_m;
   const Vec3 v_W_u = o.v_W_mps + o.R_W_OB * o.w_OB_radps.cross(g.p_OB_uarrsi_m);
   const Vec3 p_TB_u = R_TB_W * (p_W_u - t.p_W_m);
   // Velocity seen in the rotating tanker frame: remove the transport term w_TB x r.
   const Vec3 v_TB_u = R_TB_W * (v_W_u - t.v_W_mps) - t.w_TB_radps.cross(p_TB_u);
-  const Mat3 R_TP_TB = R_TB_TP(g).transpose();
+  const Mat3 R_TP_TB = rot.R_TB_TP.transpose();
   return {R_TP_TB * (p_TB_u - g.p_TB_pivot_m), R_TP_TB * v_TB_u};
 }
 
 BoomCoordinates latched_coordinates(const BoomGeometry& g, const TankerKinematics& t,
                                     const OwnshipKinematics& o) noexcept {
-  const UarrsiRelative u = uarrsi_relative(g, t, o);
-  return coordinates_from_nozzle(g, u.p_TP_m, u.v_TP_mps);
+  return latched_coordinates(g, geometry_rotations(g), t, o);
+}
+
+BoomCoordinates latched_coordinates(const BoomGeometry& g, const GeometryRotations& rot,
+                                    const TankerKinematics& t,
+                                    const OwnshipKinematics& o) noexcept {
+  const UarrsiRelative u = uarrsi_relative(g, rot, t, o);
+  return coordinates_from_nozzle(g, rot, u.p_TP_m, u.v_TP_mps);
 }
 
 BoomCoordinates free_coordinates(const BoomGeometry& g) noexcept {

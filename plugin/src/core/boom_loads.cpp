@@ -27,12 +27,21 @@ Vec3 F_TR_from_generalised(const BoomParams& p, const BoomCoordinates& q,
 
 Mat3 R_OR_TR_chain(const BoomGeometry& g, const Mat3& R_W_TB, const Mat3& R_W_OB,
                    const Mat3& R_TP_TR_) noexcept {
-  const Mat3 R_OR_OB = dcm_2(g.theta_B_rad).transpose();  // R_OB_OR = R2'(theta_B)
-  return R_OR_OB * R_W_OB.transpose() * R_W_TB * R_TB_TP(g) * R_TP_TR_;
+  return R_OR_TR_chain(geometry_rotations(g), R_W_TB, R_W_OB, R_TP_TR_);
+}
+
+Mat3 R_OR_TR_chain(const GeometryRotations& rot, const Mat3& R_W_TB, const Mat3& R_W_OB,
+                   const Mat3& R_TP_TR_) noexcept {
+  const Mat3 R_OR_OB = rot.R_OB_OR.transpose();  // R_OB_OR = R2'(theta_B)
+  return R_OR_OB * R_W_OB.transpose() * R_W_TB * rot.R_TB_TP * R_TP_TR_;
 }
 
 Vec3 M_OB_paper(const BoomGeometry& g, const Vec3& F_OR) noexcept {
-  const Vec3 r_OR = dcm_2(g.theta_B_rad).transpose() * g.p_OB_uarrsi_m;
+  return M_OB_paper(g, geometry_rotations(g), F_OR);
+}
+
+Vec3 M_OB_paper(const BoomGeometry& g, const GeometryRotations& rot, const Vec3& F_OR) noexcept {
+  const Vec3 r_OR = rot.R_OB_OR.transpose() * g.p_OB_uarrsi_m;
   const double dx_loa = r_OR.z();  // arm of F_ORx about the CG's y axis
   const double dz_loa = r_OR.x();  // arm of F_ORz
   const double d = std::hypot(g.p_OB_uarrsi_m.x(), g.p_OB_uarrsi_m.z());
@@ -45,24 +54,34 @@ Vec3 M_OB_exact(const BoomGeometry& g, const Vec3& F_OB) noexcept {
 
 BoomLoads boom_loads(const BoomParams& p, const BoomCoordinates& q, const Mat3& R_W_TB,
                      const Mat3& R_W_OB) noexcept {
+  return boom_loads(p, geometry_rotations(p.geometry), q, R_W_TB, R_W_OB);
+}
+
+BoomLoads boom_loads(const BoomParams& p, const GeometryRotations& rot, const BoomCoordinates& q,
+                     const Mat3& R_W_TB, const Mat3& R_W_OB) noexcept {
   BoomLoads b;
   b.coordinates = q;
   b.generalised = generalised_forces(p, q);
   b.d_b_m = lever_length(p, q);
   b.F_TR_N = F_TR_from_generalised(p, q, b.generalised);
   // The paper's route: the relative attitude as 3-2-1 angles, then [R321] (corrected).
-  b.relative = euler_321(R_OR_TR_chain(p.geometry, R_W_TB, R_W_OB, q.R_TP_TR));
+  b.relative = euler_321(R_OR_TR_chain(rot, R_W_TB, R_W_OB, q.R_TP_TR));
   b.R_OR_TR = dcm_321(b.relative.psi, b.relative.theta, b.relative.phi);
   b.F_OR_N = b.R_OR_TR * b.F_TR_N;
-  b.F_OB_N = dcm_2(p.geometry.theta_B_rad) * b.F_OR_N;
-  b.M_OB_Nm = p.options.moment_model == MomentModel::kPaper ? M_OB_paper(p.geometry, b.F_OR_N)
+  b.F_OB_N = rot.R_OB_OR * b.F_OR_N;
+  b.M_OB_Nm = p.options.moment_model == MomentModel::kPaper ? M_OB_paper(p.geometry, rot, b.F_OR_N)
                                                             : M_OB_exact(p.geometry, b.F_OB_N);
   return b;
 }
 
 BoomLoads latched_loads(const BoomParams& p, const TankerKinematics& t,
                         const OwnshipKinematics& o) noexcept {
-  return boom_loads(p, latched_coordinates(p.geometry, t, o), t.R_W_TB, o.R_W_OB);
+  return latched_loads(p, geometry_rotations(p.geometry), t, o);
+}
+
+BoomLoads latched_loads(const BoomParams& p, const GeometryRotations& rot,
+                        const TankerKinematics& t, const OwnshipKinematics& o) noexcept {
+  return boom_loads(p, rot, latched_coordinates(p.geometry, rot, t, o), t.R_W_TB, o.R_W_OB);
 }
 
 double ramp(double init, double t_rmp_s, double t) noexcept {

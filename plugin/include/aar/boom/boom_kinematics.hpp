@@ -51,12 +51,26 @@ struct BoomCoordinates {
 
 /// R_TB_TP of the nominal boom frame.
 Mat3 R_TB_TP(const BoomGeometry& g) noexcept;
+
+/// The geometry's constant rotations, worked out once: R_TB_TP costs two sine-cosine pairs and a
+/// product, R_OB_OR one pair, and a latched substep needs them five times. Every function below
+/// that takes only a BoomGeometry works them out itself; its overload taking GeometryRotations as
+/// well gives the same result bit for bit (same values, same operations), and is what
+/// AnalyticalBoom calls every substep.
+struct GeometryRotations {
+  Mat3 R_TB_TP = Mat3::Identity();  ///< R_TB_TP(g)
+  Mat3 R_OB_OR = Mat3::Identity();  ///< dcm_2(theta_B), the paper's R2'
+};
+GeometryRotations geometry_rotations(const BoomGeometry& g) noexcept;
 /// R_TP_TR of the boom at (theta, psi): dcm_2(-theta) * dcm_3(psi).
 Mat3 R_TP_TR(double theta_rad, double psi_rad) noexcept;
 /// Nozzle position from the pivot [m, TP] for given coordinates (the forward map).
 Vec3 p_TP_nozzle(const BoomGeometry& g, double theta_rad, double psi_rad, double x_m) noexcept;
 /// Coordinates and rates from the nozzle's position and tanker-relative velocity in TP.
 BoomCoordinates coordinates_from_nozzle(const BoomGeometry& g, const Vec3& p_TP_nozzle_m,
+                                        const Vec3& v_TP_nozzle_mps) noexcept;
+BoomCoordinates coordinates_from_nozzle(const BoomGeometry& g, const GeometryRotations& rot,
+                                        const Vec3& p_TP_nozzle_m,
                                         const Vec3& v_TP_nozzle_mps) noexcept;
 
 /// The ownship UARRSI's position from the pivot [m, TP] and its velocity relative to the tanker
@@ -67,9 +81,15 @@ struct UarrsiRelative {
 };
 UarrsiRelative uarrsi_relative(const BoomGeometry& g, const TankerKinematics& tanker,
                                const OwnshipKinematics& ownship) noexcept;
+UarrsiRelative uarrsi_relative(const BoomGeometry& g, const GeometryRotations& rot,
+                               const TankerKinematics& tanker,
+                               const OwnshipKinematics& ownship) noexcept;
 
 /// Coordinates with the nozzle at the ownship UARRSI (the latched boom).
 BoomCoordinates latched_coordinates(const BoomGeometry& g, const TankerKinematics& tanker,
+                                    const OwnshipKinematics& ownship) noexcept;
+BoomCoordinates latched_coordinates(const BoomGeometry& g, const GeometryRotations& rot,
+                                    const TankerKinematics& tanker,
                                     const OwnshipKinematics& ownship) noexcept;
 /// Coordinates of the free boom, held at its nominal position (theta = psi = 0, x = nominal_x).
 BoomCoordinates free_coordinates(const BoomGeometry& g) noexcept;

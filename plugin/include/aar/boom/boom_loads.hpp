@@ -27,11 +27,14 @@ Vec3 F_TR_from_generalised(const BoomParams& p, const BoomCoordinates& q,
 /// R_OR_TR from the frame chain R_OR_OB R_OB_W R_W_TB R_TB_TP R_TP_TR.
 Mat3 R_OR_TR_chain(const BoomGeometry& g, const Mat3& R_W_TB, const Mat3& R_W_OB,
                    const Mat3& R_TP_TR) noexcept;
+Mat3 R_OR_TR_chain(const GeometryRotations& rot, const Mat3& R_W_TB, const Mat3& R_W_OB,
+                   const Mat3& R_TP_TR) noexcept;
 
 /// Moments about the CG [N m, OB] of the nozzle force, per moment_model.
 /// Paper: M_x = 0, M_y = F_ORx dx_loa - F_ORz dz_loa, M_z = F_ORy sqrt(dx^2 + dz^2), with the
 /// lines of action dx_loa = r_OR,z and dz_loa = r_OR,x (OR components of r = p_OB_uarrsi).
 Vec3 M_OB_paper(const BoomGeometry& g, const Vec3& F_OR_N) noexcept;
+Vec3 M_OB_paper(const BoomGeometry& g, const GeometryRotations& rot, const Vec3& F_OR_N) noexcept;
 /// Exact: r x F_OB.
 Vec3 M_OB_exact(const BoomGeometry& g, const Vec3& F_OB_N) noexcept;
 
@@ -51,9 +54,15 @@ struct BoomLoads {
 /// The loads for given coordinates (the nozzle wherever q says) and attitudes.
 BoomLoads boom_loads(const BoomParams& p, const BoomCoordinates& q, const Mat3& R_W_TB,
                      const Mat3& R_W_OB) noexcept;
+/// The same with the geometry's rotations worked out already (rot =
+/// geometry_rotations(p.geometry)).
+BoomLoads boom_loads(const BoomParams& p, const GeometryRotations& rot, const BoomCoordinates& q,
+                     const Mat3& R_W_TB, const Mat3& R_W_OB) noexcept;
 /// The loads of the latched boom (nozzle at the UARRSI).
 BoomLoads latched_loads(const BoomParams& p, const TankerKinematics& tanker,
                         const OwnshipKinematics& ownship) noexcept;
+BoomLoads latched_loads(const BoomParams& p, const GeometryRotations& rot,
+                        const TankerKinematics& tanker, const OwnshipKinematics& ownship) noexcept;
 
 /// Ramp coefficient (section 3.4): init at t = 0 after latch, rising linearly to 1 at t_rmp, 1
 /// after; 0 before latch (t < 0). t_rmp = 0 gives 1 at once.
