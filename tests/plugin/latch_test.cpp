@@ -215,6 +215,44 @@ TEST(AnalyticalBoom, ZeroLoadUnlessLatchedAndRampedWhenLatched) {
   EXPECT_EQ(s.F_rmp, 0.0);
 }
 
+// update_into() reuses the caller's BoomStep: every field must be written on every call, or a
+// value of an earlier phase (the ramp, the applied loads, the last transition) would leak into
+// the next. Two booms fly the same free -> contact -> latched -> disconnect -> free sequence, one
+// returning a fresh BoomStep each time, the other writing one BoomStep over and over.
+TEST(AnalyticalBoom, UpdateIntoAReusedStepEqualsAFreshUpdate) {
+  BoomParams p;
+  p.latch.rearm_delay_s = 1.0;
+  const BoomGeometry& g = p.geometry;
+  const Vec3 p_nom = p_TP_nozzle(g, 0, 0, g.nominal_x_m);
+  const OwnshipKinematics near = ownship_with_uarrsi_at(g, p_nom + Vec3(0.02, 0.05, 0.1));
+  const OwnshipKinematics far = ownship_with_uarrsi_at(g, p_nom + Vec3(0.0, 1.5, 0.0));
+  AnalyticalBoom fresh(p), reused(p);
+  BoomStep out;
+  int transitions = 0;
+  for (int i = 0; i <= 700; ++i) {
+    const double t = 0.01 * i;
+    const OwnshipKinematics& o = t < 5.0 || t > 6.5 ? near : far;  // leaves at 5 s: the envelope
+    const bool command = i == 300;                                 // disconnect at 3 s
+    const BoomStep a = fresh.update(t, still_tanker(), o, command);
+    reused.update_into(&out, t, still_tanker(), o, command);
+    ASSERT_EQ(a.phase, out.phase) << t;
+    ASSERT_EQ(a.transition.has_value(), out.transition.has_value()) << t;
+    if (a.transition) {
+      ++transitions;
+      EXPECT_EQ(a.transition->cause, out.transition->cause);
+    }
+    EXPECT_EQ(a.F_rmp, out.F_rmp) << t;
+    EXPECT_EQ(a.M_rmp, out.M_rmp) << t;
+    EXPECT_EQ(a.F_OB_applied_N, out.F_OB_applied_N) << t;
+    EXPECT_EQ(a.M_OB_applied_Nm, out.M_OB_applied_Nm) << t;
+    EXPECT_EQ(a.coordinates.p_TP_nozzle_m, out.coordinates.p_TP_nozzle_m) << t;
+    EXPECT_EQ(a.nozzle_distance_m, out.nozzle_distance_m) << t;
+    EXPECT_EQ(a.loads.F_OB_N, out.loads.F_OB_N) << t;
+  }
+  // capture, latch, command, rearm, capture, latch, and the envelope (azimuth) at 5 s.
+  EXPECT_GE(transitions, 6);
+}
+
 TEST(AnalyticalBoom, GeometryReachesEachEnvelopeCause) {
   BoomParams p;
   const BoomGeometry& g = p.geometry;

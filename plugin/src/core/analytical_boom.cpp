@@ -8,6 +8,7 @@ AnalyticalBoom::AnalyticalBoom(const BoomParams& p) : p_(p) {
   const std::string err = validation_error(p);
   if (!err.empty()) throw std::invalid_argument("boom parameters: " + err);
   free_ = free_coordinates(p_.geometry);
+  rot_ = geometry_rotations(p_.geometry);
 }
 
 void AnalyticalBoom::set_params(const BoomParams& p) {
@@ -15,6 +16,7 @@ void AnalyticalBoom::set_params(const BoomParams& p) {
   if (!err.empty()) throw std::invalid_argument("boom parameters: " + err);
   p_ = p;
   free_ = free_coordinates(p_.geometry);
+  rot_ = geometry_rotations(p_.geometry);
 }
 
 void AnalyticalBoom::start_latched(double t_s) {
@@ -24,11 +26,11 @@ void AnalyticalBoom::start_latched(double t_s) {
   latch_.t_latched_s = t_s - p_.t_rmp;
 }
 
-BoomStep AnalyticalBoom::compute(double t_s, const TankerKinematics& t,
-                                 const OwnshipKinematics& o) const {
-  BoomStep s;
+void AnalyticalBoom::compute(double t_s, const TankerKinematics& t, const OwnshipKinematics& o,
+                             BoomStep* out) const {
+  BoomStep& s = *out;
   s.phase = latch_.phase;
-  s.loads = latched_loads(p_, t, o);
+  s.loads = latched_loads(p_, rot_, t, o);
   // The free boom is held at its nominal position (no boom-operator model yet): the distance and
   // closure rate are those of the UARRSI relative to that fixed, tanker-carried point.
   const BoomCoordinates& free_q = free_;
@@ -45,33 +47,45 @@ BoomStep AnalyticalBoom::compute(double t_s, const TankerKinematics& t,
     s.M_OB_applied_Nm = s.M_rmp * s.loads.M_OB_Nm;
     s.coordinates = s.loads.coordinates;
   } else {
+    s.F_rmp = 0.0;
+    s.M_rmp = 0.0;
+    s.F_OB_applied_N.setZero();
+    s.M_OB_applied_Nm.setZero();
     s.coordinates = free_q;
   }
-  return s;
 }
 
 BoomStep AnalyticalBoom::evaluate(double t_s, const TankerKinematics& t,
                                   const OwnshipKinematics& o) const {
-  return compute(t_s, t, o);
+  BoomStep s;
+  compute(t_s, t, o, &s);
+  return s;
 }
 
 BoomStep AnalyticalBoom::update(double t_s, const TankerKinematics& t, const OwnshipKinematics& o,
                                 bool disconnect_command, bool boom_strike) {
-  const BoomStep before = compute(t_s, t, o);
+  BoomStep s;
+  update_into(&s, t_s, t, o, disconnect_command, boom_strike);
+  return s;
+}
+
+void AnalyticalBoom::update_into(BoomStep* out, double t_s, const TankerKinematics& t,
+                                 const OwnshipKinematics& o, bool disconnect_command,
+                                 bool boom_strike) {
+  compute(t_s, t, o, out);
   LatchInputs in;
   in.t_s = t_s;
-  in.nozzle_distance_m = before.nozzle_distance_m;
-  in.closure_rate_mps = before.closure_rate_mps;
-  in.elevation_rad = before.loads.coordinates.elevation_rad;
-  in.azimuth_rad = before.loads.coordinates.azimuth_rad;
-  in.length_m = before.loads.coordinates.length_m;
-  in.nozzle_load_N = before.F_OB_applied_N.norm();
+  in.nozzle_distance_m = out->nozzle_distance_m;
+  in.closure_rate_mps = out->closure_rate_mps;
+  in.elevation_rad = out->loads.coordinates.elevation_rad;
+  in.azimuth_rad = out->loads.coordinates.azimuth_rad;
+  in.length_m = out->loads.coordinates.length_m;
+  in.nozzle_load_N = out->F_OB_applied_N.norm();
   in.disconnect_command = disconnect_command;
   in.boom_strike = boom_strike;
-  const auto tr = advance_latch(p_.latch, p_.envelope, &latch_, in);
-  BoomStep s = tr ? compute(t_s, t, o) : before;
-  s.transition = tr;
-  return s;
+  out->transition = advance_latch(p_.latch, p_.envelope, &latch_, in);
+  // A transition changes the phase, hence the ramp and the applied loads: work them out again.
+  if (out->transition) compute(t_s, t, o, out);
 }
 
 }  // namespace aar::boom

@@ -56,8 +56,8 @@ void AnalyticalBoomAction::apply(const aar::SubstepContext& ctx) {
   command_pending_ = false;
   const bool strike = strike_pending_;
   strike_pending_ = false;
-  last_ = model_.update(ctx.t_s, to_kinematics(tanker_()), to_kinematics(ownship_->state()),
-                        command, strike);
+  model_.update_into(&last_, ctx.t_s, to_kinematics(tanker_()), to_kinematics(ownship_->state()),
+                     command, strike);
   if (!loads_model_) {
     // model: none (the trainer before the boom model): no boom loads anywhere (the nozzle-load
     // limit is switched off in the constructor, so the state machine never sees them either).

@@ -33,6 +33,11 @@ class AnalyticalBoom {
   /// for the substep starting at t_s.
   BoomStep update(double t_s, const TankerKinematics& tanker, const OwnshipKinematics& ownship,
                   bool disconnect_command = false, bool boom_strike = false);
+  /// update() writing into `out` (every field), for a caller that keeps its BoomStep: no
+  /// temporary BoomStep (about 100 doubles) to build and copy every substep.
+  void update_into(BoomStep* out, double t_s, const TankerKinematics& tanker,
+                   const OwnshipKinematics& ownship, bool disconnect_command = false,
+                   bool boom_strike = false);
   /// The loads for this state without changing the latch state.
   BoomStep evaluate(double t_s, const TankerKinematics& tanker,
                     const OwnshipKinematics& ownship) const;
@@ -46,10 +51,12 @@ class AnalyticalBoom {
   const LatchState& latch() const { return latch_; }
 
  private:
-  BoomStep compute(double t_s, const TankerKinematics& tanker,
-                   const OwnshipKinematics& ownship) const;
+  /// Writes every field of `s` except `transition`.
+  void compute(double t_s, const TankerKinematics& tanker, const OwnshipKinematics& ownship,
+               BoomStep* s) const;
   BoomParams p_;
-  BoomCoordinates free_;  ///< the free boom at its nominal position (constant)
+  BoomCoordinates free_;   ///< the free boom at its nominal position (constant)
+  GeometryRotations rot_;  ///< geometry_rotations(p_.geometry)
   LatchState latch_;
 };
 
