@@ -97,9 +97,11 @@ void BoomCollision::sync_ownship() {
 }
 
 bool BoomCollision::begin_substep() {
+  // The monitor stays active: this world's collision detection runs only from place(), on a
+  // checked substep with a part not provably clear, and check() reads it only then. (Switching
+  // it off and on again cost six list updates in Bullet every check.)
   const bool check = placements_ % check_every_ == 0;
   ++placements_;
-  monitor_->set_active(check);
   return check;
 }
 
