@@ -26,17 +26,30 @@ struct Case {
   }
 };
 
-// The pure loads: coordinates, rates, F_TR, R_OR_TR, F_OB, M_OB.
+// The pure loads: coordinates, rates, F_TR, R_OR_TR, F_OB, M_OB, with the geometry's rotations
+// worked out once (as AnalyticalBoom does).
 void BM_LatchedLoads(benchmark::State& state) {
   Case c;
   c.p.options.moment_model = state.range(0) ? MomentModel::kPaper : MomentModel::kExact;
+  const GeometryRotations rot = geometry_rotations(c.p.geometry);
+  for (auto _ : state) {
+    BoomLoads b = latched_loads(c.p, rot, c.t, c.o);
+    benchmark::DoNotOptimize(b);
+    c.o.p_W_m.x() += 1e-9;  // a different state each time
+  }
+}
+BENCHMARK(BM_LatchedLoads)->Arg(0)->Arg(1)->ArgName("paper_moments");
+
+// The same through the geometry-only overload, which works the rotations out on every call.
+void BM_LatchedLoadsGeometryOnly(benchmark::State& state) {
+  Case c;
   for (auto _ : state) {
     BoomLoads b = latched_loads(c.p, c.t, c.o);
     benchmark::DoNotOptimize(b);
     c.o.p_W_m.x() += 1e-9;  // a different state each time
   }
 }
-BENCHMARK(BM_LatchedLoads)->Arg(0)->Arg(1)->ArgName("paper_moments");
+BENCHMARK(BM_LatchedLoadsGeometryOnly);
 
 // One full evaluation as the engine does it every substep: latch logic + ramp + loads.
 void BM_AnalyticalBoomUpdate(benchmark::State& state) {
@@ -44,8 +57,9 @@ void BM_AnalyticalBoomUpdate(benchmark::State& state) {
   AnalyticalBoom boom(c.p);
   boom.start_latched(0.0);
   double t = 0;
+  BoomStep s;
   for (auto _ : state) {
-    BoomStep s = boom.update(t, c.t, c.o);
+    boom.update_into(&s, t, c.t, c.o);
     benchmark::DoNotOptimize(s);
     t += 1.0 / 240.0;
   }
