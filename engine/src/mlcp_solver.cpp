@@ -1,5 +1,7 @@
 #include "aar/mlcp_solver.hpp"
 
+#include <BulletDynamics/Dynamics/btRigidBody.h>
+
 #include <algorithm>
 
 namespace aar {
@@ -22,6 +24,7 @@ bool DantzigMlcp::solveMLCP(const btMatrixXu& A, const btVectorXu& b, btVectorXu
   lo_.resize(un);
   hi_.resize(un);
   dependencies_.resize(un);
+  bool all_unbounded = true;
   for (int i = 0; i < n; ++i) {
     const auto k = static_cast<std::size_t>(i);
     // Joints write "unbounded" as +-SIMD_INFINITY; Dantzig tests for +-BT_INFINITY.
@@ -30,8 +33,14 @@ bool DantzigMlcp::solveMLCP(const btMatrixXu& A, const btVectorXu& b, btVectorXu
     b_[k] = b[i];
     x_[k] = x[i];
     dependencies_[k] = limitDependency[i];
+    all_unbounded =
+        all_unbounded && lo_[k] == -BT_INFINITY && hi_[k] == BT_INFINITY && dependencies_[k] < 0;
   }
-  if (!btSolveDantzigLCP(n, A_.data(), x_.data(), b_.data(), w_.data(), 0, lo_.data(), hi_.data(),
+  // With nub = 0 Dantzig's set-up finds every row unbounded anyway (none has a friction index),
+  // copies A's lower triangle, and runs btFactorLDLT and btSolveLDLT on it; nub = n runs the same
+  // two on A itself, without the pivoting state: the same solution, bit for bit (tested).
+  const int nub = all_unbounded ? n : 0;
+  if (!btSolveDantzigLCP(n, A_.data(), x_.data(), b_.data(), w_.data(), nub, lo_.data(), hi_.data(),
                          dependencies_.data(), scratch_)) {
     return false;
   }
@@ -73,6 +82,201 @@ bool MlcpSolver::solveMLCP(const btContactSolverInfo& infoGlobal) {
   // The interface takes A by const reference: no copy of it is needed (btMLCPSolver makes one).
   return m_solver->solveMLCP(m_A, m_bSplit, m_xSplit, m_lo, m_hi, m_limitDependencies,
                              infoGlobal.m_numIterations);
+}
+
+bool MlcpSolver::gather_blocks() {
+  if (m_tmpSolverContactConstraintPool.size() != 0 ||
+      m_tmpSolverContactFrictionConstraintPool.size() != 0) {
+    return false;
+  }
+  const int n = m_allConstraintPtrArray.size();
+  if (n != m_tmpSolverNonContactConstraintPool.size()) {
+    return false;
+  }
+  blocks_.clear();
+  int first = 0;
+  for (int c = 0; c < m_tmpConstraintSizesPool.size(); ++c) {
+    const int rows = m_tmpConstraintSizesPool[c].m_numConstraintRows;
+    if (rows == 0) {
+      continue;  // no rows: nothing in A (Bullet's build skips it the same way)
+    }
+    if (rows < 0 || first + rows > n) {
+      return false;
+    }
+    const btSolverConstraint& row = *m_allConstraintPtrArray[first];
+    Block blk;
+    blk.first = first;
+    blk.rows = rows;
+    blk.a = row.m_solverBodyIdA;
+    blk.b = row.m_solverBodyIdB;
+    if (blk.a == blk.b) {
+      return false;
+    }
+    blk.a_dynamic = m_tmpSolverBodyPool[blk.a].m_originalBody != nullptr;
+    blk.b_dynamic = m_tmpSolverBodyPool[blk.b].m_originalBody != nullptr;
+    blocks_.push_back(blk);
+    first += rows;
+  }
+  return first == n;
+}
+
+void MlcpSolver::createMLCPFast(const btContactSolverInfo& infoGlobal) {
+  if (!fast_build_ || !gather_blocks()) {
+    btMLCPSolver::createMLCPFast(infoGlobal);
+    return;
+  }
+  ++fast_builds_;
+  build_joint_matrix(infoGlobal);
+}
+
+namespace {
+
+/// Bullet's six-term product of a J M^-1 row and a J row (its p8r kernels), in its order.
+inline btScalar row_dot(const btScalar* bb, const btScalar* cc) {
+  btScalar sum = bb[0] * cc[0];
+  sum += bb[1] * cc[1];
+  sum += bb[2] * cc[2];
+  sum += bb[3] * cc[3];
+  sum += bb[4] * cc[4];
+  sum += bb[5] * cc[5];
+  return sum;
+}
+
+}  // namespace
+
+void MlcpSolver::build_joint_matrix(const btContactSolverInfo& infoGlobal) {
+  const int n = m_allConstraintPtrArray.size();
+  const auto un = static_cast<std::size_t>(n);
+  m_b.resize(n);
+  m_bSplit.resize(n);
+  m_lo.resize(n);
+  m_hi.resize(n);
+  for (int i = 0; i < n; ++i) {
+    const btSolverConstraint& c = *m_allConstraintPtrArray[i];
+    const btScalar jacDiag = c.m_jacDiagABInv;
+    if (!btFuzzyZero(jacDiag)) {
+      m_b[i] = c.m_rhs / jacDiag;
+      m_bSplit[i] = c.m_rhsPenetration / jacDiag;
+    } else {
+      m_b[i] = 0.0;
+      m_bSplit[i] = 0.0;
+    }
+    m_lo[i] = c.m_lowerLimit;
+    m_hi[i] = c.m_upperLimit;
+  }
+
+  // Per row and side: J (normal, relpos x normal) and J M^-1 (normal / m, (relpos x normal) I^-1),
+  // zero for a side without an original body (the fixed body).
+  constexpr std::size_t kRow = 6;
+  J_.resize(un * 2 * kRow);
+  JinvM_.resize(un * 2 * kRow);
+  btScalar* const Jp = J_.data();
+  btScalar* const JinvMp = JinvM_.data();
+  for (Block& blk : blocks_) {
+    for (int side = 0; side < 2; ++side) {
+      const btRigidBody* body = m_tmpSolverBodyPool[side == 0 ? blk.a : blk.b].m_originalBody;
+      bool zero = body == nullptr;
+      if (body != nullptr) {
+        const btMatrix3x3& I = body->getInvInertiaTensorWorld();
+        zero = body->getInvMass() == 0.0 && I[0].isZero() && I[1].isZero() && I[2].isZero();
+      }
+      (side == 0 ? blk.a_zero : blk.b_zero) = zero;
+      for (int r = blk.first; r < blk.first + blk.rows; ++r) {
+        btScalar* J =
+            Jp + (static_cast<std::size_t>(r) * 2 + static_cast<std::size_t>(side)) * kRow;
+        btScalar* JinvM =
+            JinvMp + (static_cast<std::size_t>(r) * 2 + static_cast<std::size_t>(side)) * kRow;
+        if (body == nullptr) {
+          std::fill(J, J + kRow, 0.0);
+          std::fill(JinvM, JinvM + kRow, 0.0);
+          continue;
+        }
+        const btSolverConstraint& c = *m_allConstraintPtrArray[r];
+        const btVector3& normal = side == 0 ? c.m_contactNormal1 : c.m_contactNormal2;
+        const btVector3& cross = side == 0 ? c.m_relpos1CrossNormal : c.m_relpos2CrossNormal;
+        const btVector3 normal_invm = normal * body->getInvMass();
+        const btVector3 cross_invI = cross * body->getInvInertiaTensorWorld();
+        for (int k = 0; k < 3; ++k) {
+          J[k] = normal[k];
+          J[k + 3] = cross[k];
+          JinvM[k] = normal_invm[k];
+          JinvM[k + 3] = cross_invI[k];
+        }
+      }
+    }
+  }
+
+  // A = J M^-1 J^T, lower triangle, element by element as Bullet's build forms it. Bullet adds a
+  // product into an element only if it is non-zero, so a side whose J M^-1 rows are all zero (a
+  // kinematic or fixed body) adds nothing and is skipped here (J rows are finite). Except on the
+  // diagonal blocks, where body a's products are set, not added: that keeps the sign of a zero
+  // (-0 from products such as 0 x -1), so they are set here too, whatever body a is.
+  m_A.resize(n, n);
+  btScalar* const A = m_A.getBufferPointerWritable();
+  std::fill(A, A + un * un, 0.0);
+  auto J_row = [Jp](int r, int side) {
+    return Jp + (static_cast<std::size_t>(r) * 2 + static_cast<std::size_t>(side)) * kRow;
+  };
+  auto JinvM_row = [JinvMp](int r, int side) {
+    return JinvMp + (static_cast<std::size_t>(r) * 2 + static_cast<std::size_t>(side)) * kRow;
+  };
+  // Adds (J M^-1 of block c, side sc) (J of block d, side sd)^T into A's block (c, d) (or sets
+  // it), only the lower triangle when c is d (the upper one is overwritten by it below).
+  auto add_block = [&](const Block& c, int sc, const Block& d, int sd, bool set) {
+    const bool diagonal = &c == &d;
+    for (int i = 0; i < c.rows; ++i) {
+      const btScalar* bb = JinvM_row(c.first + i, sc);
+      btScalar* Arow = A + static_cast<std::size_t>(c.first + i) * un + d.first;
+      const int cols = diagonal ? i + 1 : d.rows;
+      for (int j = 0; j < cols; ++j) {
+        const btScalar sum = row_dot(bb, J_row(d.first + j, sd));
+        if (set) {
+          Arow[j] = sum;
+        } else if (sum != 0.0) {
+          Arow[j] += sum;
+        }
+      }
+    }
+  };
+  // Off-diagonal blocks below the diagonal, in Bullet's order: for block c, the blocks d < c that
+  // share c's body a (if it is dynamic), then those that share its body b.
+  for (std::size_t ci = 0; ci < blocks_.size(); ++ci) {
+    const Block& c = blocks_[ci];
+    for (std::size_t di = 0; di < ci; ++di) {
+      const Block& d = blocks_[di];
+      if (c.a_dynamic && !c.a_zero && (d.a == c.a || d.b == c.a)) {
+        add_block(c, 0, d, d.b == c.a ? 1 : 0, false);
+      }
+      if (c.b_dynamic && !c.b_zero && (d.a == c.b || d.b == c.b)) {
+        add_block(c, 1, d, d.b == c.b ? 1 : 0, false);
+      }
+    }
+  }
+  // Diagonal blocks: body a's products set, body b's added.
+  for (const Block& c : blocks_) {
+    add_block(c, 0, c, 0, true);
+    if (c.b_dynamic && !c.b_zero) {
+      add_block(c, 1, c, 1, false);
+    }
+  }
+  const btScalar cfm = infoGlobal.m_globalCfm / infoGlobal.m_timeStep;
+  for (std::size_t i = 0; i < un; ++i) {
+    A[i * un + i] = A[i * un + i] + cfm;
+  }
+  for (std::size_t r = 0; r < un; ++r) {
+    for (std::size_t c = 0; c < r; ++c) {
+      A[c * un + r] = A[r * un + c];
+    }
+  }
+
+  m_x.resize(n);
+  m_xSplit.resize(n);
+  const bool warm = (infoGlobal.m_solverMode & SOLVER_USE_WARMSTARTING) != 0;
+  for (int i = 0; i < n; ++i) {
+    const btSolverConstraint& c = *m_allConstraintPtrArray[i];
+    m_x[i] = warm ? btScalar(c.m_appliedImpulse) : 0.0;
+    m_xSplit[i] = warm ? btScalar(c.m_appliedPushImpulse) : 0.0;
+  }
 }
 
 }  // namespace aar

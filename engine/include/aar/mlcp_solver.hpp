@@ -16,7 +16,15 @@
 ///    triangular solves per row). DantzigMlcp passes such bounds as true infinities, so Dantzig's
 ///    own set-up factorises all the bilateral rows at once (btFactorLDLT) and pivots only the
 ///    bounded ones (contacts, friction, limits). Same equations, same solution up to rounding; it
-///    also keeps its scratch between calls instead of allocating per solve.
+///    also keeps its scratch between calls instead of allocating per solve. When every row is
+///    unbounded (joints only, no limits at their stops, no contacts) it tells Dantzig so
+///    (nub = n): Dantzig then factorises and solves A in place, the same btFactorLDLT and
+///    btSolveLDLT on the same numbers as its set-up would run, without building its pivoting state.
+/// 3. The matrix build. btMLCPSolver::createMLCPFast builds J M^-1 J^T through two per-call heap
+///    arrays (a body-to-joint linked list) and general loops. Without contacts MlcpSolver builds
+///    it from the joint blocks directly: every element is the same sum of the same products in
+///    the same order as Bullet's (so the matrix is bitwise the same, which a test checks), with
+///    no allocation once the sizes are reached. With contacts Bullet's own build runs.
 ///
 /// SolverKind::kMlcpDantzigStock keeps Bullet's btMLCPSolver(btDantzigSolver) for comparison.
 
@@ -42,13 +50,49 @@ class DantzigMlcp final : public btMLCPSolverInterface {
   btDantzigScratchMemory scratch_;
 };
 
-/// btMLCPSolver that skips the split-impulse solve when its right-hand side is zero (above).
+/// btMLCPSolver that skips the split-impulse solve when its right-hand side is zero and builds
+/// the joint-only matrix without allocating (above).
 class MlcpSolver final : public btMLCPSolver {
  public:
   explicit MlcpSolver(btMLCPSolverInterface* solver) : btMLCPSolver(solver) {}
 
+  /// false: build the matrix with Bullet's own createMLCPFast always (for comparison in tests).
+  void set_fast_matrix_build(bool on) { fast_build_ = on; }
+  /// The last system built (A, b, and the bounds), for tests.
+  const btMatrixXu& last_A() const { return m_A; }
+  const btVectorXu& last_b() const { return m_b; }
+  const btVectorXu& last_lo() const { return m_lo; }
+  const btVectorXu& last_hi() const { return m_hi; }
+  /// How many matrix builds took the joint-only path (the rest were Bullet's).
+  long fast_builds() const { return fast_builds_; }
+
  protected:
   bool solveMLCP(const btContactSolverInfo& infoGlobal) override;
+  void createMLCPFast(const btContactSolverInfo& infoGlobal) override;
+
+ private:
+  /// One constraint's rows [first, first + rows) between solver bodies a and b.
+  struct Block {
+    int first = 0;
+    int rows = 0;
+    int a = 0;
+    int b = 0;
+    bool a_dynamic = false;  ///< body a has an original body (else its J rows are zero)
+    bool b_dynamic = false;
+    bool a_zero = false;  ///< body a's J M^-1 rows are zero (no body, or a kinematic one)
+    bool b_zero = false;
+  };
+  /// Joints only, every block with rows and two different bodies: the layout the direct build
+  /// handles (else false, and Bullet's build runs).
+  bool gather_blocks();
+  void build_joint_matrix(const btContactSolverInfo& infoGlobal);
+
+  bool fast_build_ = true;
+  long fast_builds_ = 0;
+  std::vector<Block> blocks_;
+  /// Per row, per side (a then b): the Jacobian row (linear, angular) and the same times M^-1,
+  /// six numbers each.
+  std::vector<btScalar> J_, JinvM_;
 };
 
 }  // namespace aar
