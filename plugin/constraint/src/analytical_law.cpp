@@ -15,8 +15,11 @@ ConstraintBoomGeometry constraint_geometry_of(const BoomGeometry& g) noexcept {
 
 BoomCoordinates analytical_coordinates(const BoomGeometry& g, const JointState& s) noexcept {
   const ConstraintBoomGeometry c = constraint_geometry_of(g);
-  const Vec3 p_TB = p_TB_nozzle(c, s.q()) - g.p_TB_pivot_m;
-  const Vec3 v_TB = nozzle_jacobian_TB(c, s.q()) * s.q_dot();
+  const Mat3 J = nozzle_jacobian_TB(c, s.q());
+  // p_TB_nozzle(c, s.q()) from the same sines and cosines: the pivot plus d u, u = -J.col(2).
+  const Vec3 u = -J.col(2);
+  const Vec3 p_TB = (c.p_TB_pivot_m + (c.length_full_m - s.x_m) * u) - g.p_TB_pivot_m;
+  const Vec3 v_TB = J * s.q_dot();
   const Mat3 R_TP_TB = R_TB_TP(g).transpose();
   return coordinates_from_nozzle(g, R_TP_TB * p_TB, R_TP_TB * v_TB);
 }
@@ -50,8 +53,16 @@ Vec3 analytical_exact_tip_force_TB(const BoomParams& p, const BoomCoordinates& q
 }
 
 JointLoads analytical_joint_loads(const BoomParams& p, const JointState& s, double F_rmp) noexcept {
-  const BoomCoordinates q_a = analytical_coordinates(p.geometry, s);
+  return analytical_joint_loads(p, s, analytical_coordinates(p.geometry, s), F_rmp);
+}
+
+JointLoads analytical_joint_loads(const BoomParams& p, const JointState& s,
+                                  const BoomCoordinates& q_a, double F_rmp,
+                                  Vec3* F_TB_exact) noexcept {
   const Vec3 F_TB = analytical_exact_tip_force_TB(p, q_a, F_rmp);
+  if (F_TB_exact != nullptr) {
+    *F_TB_exact = F_TB;
+  }
   // massless_tip_force_TB(q, loads) = J_c^-T loads, so the loads giving F are J_c^T F.
   const Vec3 tau_c =
       nozzle_jacobian_TB(constraint_geometry_of(p.geometry), s.q()).transpose() * F_TB;
@@ -64,13 +75,20 @@ JointLoads analytical_joint_loads(const BoomParams& p, const JointState& s, doub
 
 ShadowLoads shadow_loads(const BoomParams& p, const JointState& s, const Mat3& R_W_TB,
                          const Mat3& R_W_OB, double F_rmp, double M_rmp) noexcept {
+  const BoomCoordinates q_a = analytical_coordinates(p.geometry, s);
+  return shadow_loads(p, q_a, analytical_exact_tip_force_TB(p, q_a, F_rmp), R_W_TB, R_W_OB, F_rmp,
+                      M_rmp);
+}
+
+ShadowLoads shadow_loads(const BoomParams& p, const BoomCoordinates& q_a, const Vec3& F_TB_exact,
+                         const Mat3& R_W_TB, const Mat3& R_W_OB, double F_rmp,
+                         double M_rmp) noexcept {
   ShadowLoads out;
-  out.coordinates = analytical_coordinates(p.geometry, s);
+  out.coordinates = q_a;
   const BoomLoads paper = boom_loads(p, out.coordinates, R_W_TB, R_W_OB);
   out.F_OB_paper_N = F_rmp * paper.F_OB_N;
   out.M_OB_paper_Nm = M_rmp * paper.M_OB_Nm;
-  out.F_OB_exact_N =
-      R_W_OB.transpose() * (R_W_TB * analytical_exact_tip_force_TB(p, out.coordinates, F_rmp));
+  out.F_OB_exact_N = R_W_OB.transpose() * (R_W_TB * F_TB_exact);
   out.M_OB_exact_Nm = M_OB_exact(p.geometry, out.F_OB_exact_N);
   return out;
 }

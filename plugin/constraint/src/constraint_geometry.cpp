@@ -39,7 +39,7 @@ Mat3 nozzle_jacobian_TB(const ConstraintBoomGeometry& g, const Vec3& q) noexcept
   Mat3 J;
   J.col(0) = d * Vec3(se * ca, 0.0, ce * ca);  // d u / d e
   J.col(1) = d * Vec3(ce * sa, ca, -se * sa);  // d u / d a
-  J.col(2) = -boom_axis_TB(e, a);              // d p / d x = -u
+  J.col(2) = -Vec3(-ce * ca, sa, se * ca);     // d p / d x = -u (boom_axis_TB, same products)
   return J;
 }
 

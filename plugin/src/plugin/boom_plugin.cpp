@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <limits>
 #include <map>
@@ -95,6 +96,52 @@ struct ConstraintRecord {
   double M_rmp = 0.0;
   double drift_m = 0.0;
   LatchPhase phase = LatchPhase::kFree;
+};
+
+/// Bitwise equality of two trivially copyable values of the same type (no padding in them).
+template <typename T>
+bool same_bits(const T& a, const T& b) {
+  return std::memcmp(&a, &b, sizeof(T)) == 0;
+}
+static_assert(sizeof(aar::boom::JointState) == 6 * sizeof(double), "JointState has no padding");
+
+/// analytical_coordinates of the last two joint states asked for. A latched substep asks for two
+/// states, three times: its start state (the law, pre-tick; the shadow, post-tick) and its end
+/// state (the latch envelope), which is the next substep's start state; so one evaluation per
+/// substep instead of three. A hit returns what the same call on the same bits returned.
+class CoordinatesMemo {
+ public:
+  aar::boom::BoomCoordinates operator()(const aar::boom::BoomGeometry& g,
+                                        const aar::boom::JointState& s) {
+    for (Entry& e : entries_) {
+      if (e.valid && same_bits(e.in, s)) return e.out;
+    }
+    Entry& e = entries_[next_];
+    next_ = 1 - next_;
+    e.in = s;
+    e.out = aar::boom::analytical_coordinates(g, s);
+    e.valid = true;
+    return e.out;
+  }
+  void clear() { entries_[0].valid = entries_[1].valid = false; }
+
+ private:
+  struct Entry {
+    aar::boom::JointState in;
+    aar::boom::BoomCoordinates out;
+    bool valid = false;
+  };
+  Entry entries_[2];
+  int next_ = 0;
+};
+
+/// What the law computed in this substep's pre-tick: the shadow of the same substep evaluates the
+/// analytical model on the same state with the same ramp, so it reuses the exact nozzle force.
+struct LawMemo {
+  aar::boom::JointState s;
+  double F_rmp = 0.0;
+  Vec3 F_TB_exact = Vec3::Zero();
+  bool valid = false;
 };
 
 /// What the host knows of the geometry (the boom section must agree with it).
@@ -189,7 +236,10 @@ class BoomPlugin final : public aar::PluginInstance, public aar::StepObserver {
   bool set_parameter(const std::string& key, double value) override {
     if (!set_tuning(&params_, key, value)) return false;
     if (action_) action_->set_params(params_);
-    // The constraint model's law reads params_ at every substep.
+    // The constraint model's law reads params_ at every substep (the memos hold results of the
+    // old ones).
+    coordinates_.clear();
+    law_memo_.valid = false;
     return true;
   }
 
@@ -337,8 +387,11 @@ class BoomPlugin final : public aar::PluginInstance, public aar::StepObserver {
     boom_->set_law([this](const aar::boom::JointState& s, double t, double /*t_latch*/) {
       // The state machine's latch time (a scenario that starts latched has its ramp complete).
       const double since = std::max(0.0, t - latch_.t_latched_s);  // called only when latched
-      return aar::boom::analytical_joint_loads(
-          params_, s, aar::boom::ramp(params_.F_rmpinit, params_.t_rmp, since));
+      law_memo_.s = s;
+      law_memo_.F_rmp = aar::boom::ramp(params_.F_rmpinit, params_.t_rmp, since);
+      law_memo_.valid = true;
+      return aar::boom::analytical_joint_loads(params_, s, coordinates_(params_.geometry, s),
+                                               law_memo_.F_rmp, &law_memo_.F_TB_exact);
     });
     boom_->set_substep_callback(
         [this](const aar::boom::ConstraintBoomSubstep& s) { on_constraint_substep(s); });
@@ -374,7 +427,13 @@ class BoomPlugin final : public aar::PluginInstance, public aar::StepObserver {
       // Loads disabled: no joint, the hold controller follows the UARRSI; the shadow is evaluated
       // on the UARRSI's coordinates (what the latched boom would have).
       const aar::boom::JointState q = s.latched ? s.joint : boom_->uarrsi_coordinates();
-      r.shadow = aar::boom::shadow_loads(params_, q, s.R_W_TB, ownship_.R_W_OB(), r.F_rmp, r.M_rmp);
+      const aar::boom::BoomCoordinates q_a = coordinates_(params_.geometry, q);
+      const Vec3 F_TB_exact =
+          law_memo_.valid && same_bits(law_memo_.s, q) && same_bits(law_memo_.F_rmp, r.F_rmp)
+              ? law_memo_.F_TB_exact
+              : aar::boom::analytical_exact_tip_force_TB(params_, q_a, r.F_rmp);
+      r.shadow = aar::boom::shadow_loads(params_, q_a, F_TB_exact, s.R_W_TB, ownship_.R_W_OB(),
+                                         r.F_rmp, r.M_rmp);
       r.coordinates = r.shadow.coordinates;
       if (s.latched) {
         r.F_OB_boom_N = s.F_OB_on_ownship;
@@ -386,8 +445,9 @@ class BoomPlugin final : public aar::PluginInstance, public aar::StepObserver {
       }
       time_latched_s_ += dt;
     } else {
-      r.coordinates = aar::boom::analytical_coordinates(params_.geometry, s.joint);
+      r.coordinates = coordinates_(params_.geometry, s.joint);
     }
+    law_memo_.valid = false;  // a law result is for its own substep only
     rec_ = r;
 
     // 2. The latch state machine at the end of the substep (between substeps, where
@@ -406,7 +466,7 @@ class BoomPlugin final : public aar::PluginInstance, public aar::StepObserver {
     in.t_s = t_end;
     in.nozzle_distance_m = d.norm();
     in.closure_rate_mps = in.nozzle_distance_m > 0.0 ? -d.dot(v) / in.nozzle_distance_m : 0.0;
-    const aar::boom::BoomCoordinates q_env = aar::boom::analytical_coordinates(
+    const aar::boom::BoomCoordinates q_env = coordinates_(
         params_.geometry, boom_->latched() ? boom_->joint_state() : boom_->uarrsi_coordinates());
     in.elevation_rad = q_env.elevation_rad;
     in.azimuth_rad = q_env.azimuth_rad;
@@ -493,6 +553,8 @@ class BoomPlugin final : public aar::PluginInstance, public aar::StepObserver {
   aar::boom::JointState nominal_;
   aar::boom::LatchState latch_;
   ConstraintRecord rec_;
+  CoordinatesMemo coordinates_;  ///< analytical_coordinates of the constraint boom's states
+  LawMemo law_memo_;
   bool command_pending_ = false;
   std::size_t next_disconnect_ = 0;
   double time_latched_s_ = 0.0;

@@ -43,6 +43,11 @@ Vec3 analytical_exact_tip_force_TB(const BoomParams& p, const BoomCoordinates& q
 /// parameters' spring-dampers on the analytical coordinates of pose s, times F_rmp, mapped to
 /// generalised forces on the constraint coordinates (tau_c = J_c^T J_a^-T tau_a).
 JointLoads analytical_joint_loads(const BoomParams& p, const JointState& s, double F_rmp) noexcept;
+/// The same with q_a = analytical_coordinates(p.geometry, s) already at hand (the same numbers);
+/// F_TB_exact, if given, receives the nozzle force it maps (analytical_exact_tip_force_TB).
+JointLoads analytical_joint_loads(const BoomParams& p, const JointState& s,
+                                  const BoomCoordinates& q_a, double F_rmp,
+                                  Vec3* F_TB_exact = nullptr) noexcept;
 
 /// The shadow evaluation of one substep: the analytical model on the constraint run's own
 /// coordinates and rates.
@@ -57,5 +62,10 @@ struct ShadowLoads {
 /// expressed (the constraint boom reports the joint force in OB at the end of the substep).
 ShadowLoads shadow_loads(const BoomParams& p, const JointState& s, const Mat3& R_W_TB,
                          const Mat3& R_W_OB, double F_rmp, double M_rmp) noexcept;
+/// The same from q_a = analytical_coordinates(p.geometry, s) and
+/// F_TB_exact = analytical_exact_tip_force_TB(p, q_a, F_rmp) already at hand (the same numbers).
+ShadowLoads shadow_loads(const BoomParams& p, const BoomCoordinates& q_a, const Vec3& F_TB_exact,
+                         const Mat3& R_W_TB, const Mat3& R_W_OB, double F_rmp,
+                         double M_rmp) noexcept;
 
 }  // namespace aar::boom
