@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <stdexcept>
 #include <string>
 
@@ -258,6 +259,38 @@ JointState ConstraintBoom::joint_state() const {
 }
 
 JointState ConstraintBoom::joint_state_in(const TankerFrame& tf) const {
+  std::array<double, 48> key;
+  std::size_t k = 0;
+  auto put = [&](const double* v, std::size_t n) {
+    for (std::size_t i = 0; i < n; ++i) key[k++] = v[i];
+  };
+  auto put_bt = [&](const btVector3& v) {
+    for (int i = 0; i < 3; ++i) key[k++] = v[i];
+  };
+  put(tf.R_W_TB.data(), 9);
+  put(tf.p_W.data(), 3);
+  put(tf.v_W.data(), 3);
+  put(tf.w_W.data(), 3);
+  const btTransform& tube = tube_->getCenterOfMassTransform();
+  const btTransform& tel = telescope_->getCenterOfMassTransform();
+  for (int r = 0; r < 3; ++r) {
+    put_bt(tube.getBasis()[r]);
+    put_bt(tel.getBasis()[r]);
+  }
+  put_bt(tube_->getAngularVelocity());
+  put_bt(tel.getOrigin());
+  put_bt(telescope_->getLinearVelocity());
+  put_bt(telescope_->getAngularVelocity());
+  if (!joint_memo_.valid ||
+      std::memcmp(key.data(), joint_memo_.key.data(), sizeof(double) * key.size()) != 0) {
+    joint_memo_.key = key;
+    joint_memo_.value = compute_joint_state_in(tf);
+    joint_memo_.valid = true;
+  }
+  return joint_memo_.value;
+}
+
+JointState ConstraintBoom::compute_joint_state_in(const TankerFrame& tf) const {
   const auto& [R_W_TB, p_T, v_T, w_T] = tf;
   const Mat3 R_W_BM = to_eigen_matrix(tube_->getCenterOfMassTransform().getBasis());
   const Vec3 p_noz = p_W_nozzle();

@@ -16,6 +16,7 @@
 /// Use with a World built with SolverKind::kMlcpDantzig (measured: the iterative solver diverges
 /// for light booms). Destroy the ConstraintBoom before the World.
 
+#include <array>
 #include <functional>
 #include <memory>
 
@@ -176,6 +177,7 @@ class ConstraintBoom final : public Action, public StepObserver {
   };
   TankerFrame tanker_frame() const;
   JointState joint_state_in(const TankerFrame& tf) const;
+  JointState compute_joint_state_in(const TankerFrame& tf) const;
   void place_boom(const JointState& s, const TankerFrame& tf);
   void set_tanker_pose(const TankerState& ts);
   void set_tanker_velocity_over(const TankerState& a, const TankerState& b, double h_s);
@@ -203,6 +205,15 @@ class ConstraintBoom final : public Action, public StepObserver {
   std::unique_ptr<btJointFeedback> feedback_;
   ConstraintBoomSubstep last_;
   std::function<void(const ConstraintBoomSubstep&)> callback_;
+  /// The last joint state worked out and everything it was worked out from (the tanker frame, the
+  /// boom bodies' poses and velocities): the post-tick asks for the state the next pre-tick asks
+  /// for again. A hit is the same computation on the same bits.
+  struct JointStateMemo {
+    std::array<double, 48> key{};
+    JointState value;
+    bool valid = false;
+  };
+  mutable JointStateMemo joint_memo_;
 };
 
 }  // namespace aar::boom
