@@ -67,6 +67,7 @@ bool MlcpSolver::solveMLCP(const btContactSolverInfo& infoGlobal) {
                            infoGlobal.m_numIterations)) {
     return false;
   }
+  zero_split_ = false;
   if (!infoGlobal.m_splitImpulse) {
     return true;
   }
@@ -77,11 +78,54 @@ bool MlcpSolver::solveMLCP(const btContactSolverInfo& infoGlobal) {
   if (zero_rhs) {
     // Dantzig's solution for b = 0 is exactly x = 0 (no row ever leaves zero).
     m_xSplit.setZero();
+    zero_split_ = true;
     return true;
   }
   // The interface takes A by const reference: no copy of it is needed (btMLCPSolver makes one).
   return m_solver->solveMLCP(m_A, m_bSplit, m_xSplit, m_lo, m_hi, m_limitDependencies,
                              infoGlobal.m_numIterations);
+}
+
+btScalar MlcpSolver::solveGroupCacheFriendlyIterations(
+    btCollisionObject** bodies, int numBodies, btPersistentManifold** manifoldPtr, int numManifolds,
+    btTypedConstraint** constraints, int numConstraints, const btContactSolverInfo& infoGlobal,
+    btIDebugDraw* debugDrawer) {
+  if (!solveMLCP(infoGlobal)) {
+    // As btMLCPSolver: count the fallback and let the iterative solver do the step.
+    ++m_fallback;
+    return btSequentialImpulseConstraintSolver::solveGroupCacheFriendlyIterations(
+        bodies, numBodies, manifoldPtr, numManifolds, constraints, numConstraints, infoGlobal,
+        debugDrawer);
+  }
+  // Apply the solution as btMLCPSolver does: per row the change of impulse on both bodies, and
+  // with split impulse the change of push impulse. When the push solve was short-cut (x = 0)
+  // and no row had a push impulse, that change is 0 on every row: adding the +-0 it gives leaves
+  // the (+0) push velocities as they are, so it is skipped.
+  bool push = infoGlobal.m_splitImpulse;
+  if (push && zero_split_) {
+    push = false;
+    for (int i = 0; i < m_allConstraintPtrArray.size() && !push; ++i) {
+      push = m_allConstraintPtrArray[i]->m_appliedPushImpulse != 0.0;
+    }
+  }
+  for (int i = 0; i < m_allConstraintPtrArray.size(); ++i) {
+    btSolverConstraint& c = *m_allConstraintPtrArray[i];
+    btSolverBody& a = m_tmpSolverBodyPool[c.m_solverBodyIdA];
+    btSolverBody& b = m_tmpSolverBodyPool[c.m_solverBodyIdB];
+    const btScalar dx = m_x[i] - c.m_appliedImpulse;
+    c.m_appliedImpulse = m_x[i];
+    a.internalApplyImpulse(c.m_contactNormal1 * a.internalGetInvMass(), c.m_angularComponentA, dx);
+    b.internalApplyImpulse(c.m_contactNormal2 * b.internalGetInvMass(), c.m_angularComponentB, dx);
+    if (push) {
+      const btScalar dp = m_xSplit[i] - c.m_appliedPushImpulse;
+      a.internalApplyPushImpulse(c.m_contactNormal1 * a.internalGetInvMass(), c.m_angularComponentA,
+                                 dp);
+      b.internalApplyPushImpulse(c.m_contactNormal2 * b.internalGetInvMass(), c.m_angularComponentB,
+                                 dp);
+      c.m_appliedPushImpulse = m_xSplit[i];
+    }
+  }
+  return 0.0;
 }
 
 bool MlcpSolver::gather_blocks() {

@@ -9,7 +9,8 @@
 ///    rows never have a penetration right-hand side, so without contacts that right-hand side is
 ///    exactly zero, and so is Dantzig's answer to it (every row stays at x = 0 whatever its
 ///    bounds). MlcpSolver returns that zero without solving or copying; with contacts (a non-zero
-///    right-hand side) it solves as Bullet does.
+///    right-hand side) it solves as Bullet does. Applying that zero answer (per row, a push
+///    impulse of 0 on each body, which leaves the +0 push velocities +0) is skipped too.
 /// 2. Bilateral rows one pivot at a time. Joints mark their unbounded rows with +-SIMD_INFINITY
 ///    (DBL_MAX), but the Dantzig code only recognises +-BT_INFINITY (inf) as unbounded, so it
 ///    drives every row into the active set separately (an incremental LDL^T update and two
@@ -69,6 +70,11 @@ class MlcpSolver final : public btMLCPSolver {
  protected:
   bool solveMLCP(const btContactSolverInfo& infoGlobal) override;
   void createMLCPFast(const btContactSolverInfo& infoGlobal) override;
+  btScalar solveGroupCacheFriendlyIterations(btCollisionObject** bodies, int numBodies,
+                                             btPersistentManifold** manifoldPtr, int numManifolds,
+                                             btTypedConstraint** constraints, int numConstraints,
+                                             const btContactSolverInfo& infoGlobal,
+                                             btIDebugDraw* debugDrawer) override;
 
  private:
   /// One constraint's rows [first, first + rows) between solver bodies a and b.
@@ -88,6 +94,7 @@ class MlcpSolver final : public btMLCPSolver {
   void build_joint_matrix(const btContactSolverInfo& infoGlobal);
 
   bool fast_build_ = true;
+  bool zero_split_ = false;  ///< the last solveMLCP took the split-impulse short cut
   long fast_builds_ = 0;
   std::vector<Block> blocks_;
   /// Per row, per side (a then b): the Jacobian row (linear, angular) and the same times M^-1,
