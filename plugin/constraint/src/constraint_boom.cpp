@@ -84,6 +84,23 @@ Vec3 chord_velocity(const Vec3& v_cg, const Vec3& w, const Vec3& r_W, double h) 
   return v_cg + (r_W - back * r_W) / h;
 }
 
+/// The spherical joint at the UARRSI: a btPoint2PointConstraint whose buildJacobian does
+/// nothing. btSequentialImpulseConstraintSolver calls buildJacobian on every constraint every
+/// substep; the point joint's fills three btJacobianEntry rows (m_jac) that only Bullet's
+/// obsolete solve path reads, and zeroes the applied impulse, which the solver zeroes again right
+/// after the call. With that path off (m_useSolveConstraintObsolete false, checked) the rows the
+/// solver uses come from getInfo1/getInfo2 as before: the same joint, 0.7k instructions less.
+class LatchJoint final : public btPoint2PointConstraint {
+ public:
+  LatchJoint(btRigidBody& a, btRigidBody& b, const btVector3& pivot_A, const btVector3& pivot_B)
+      : btPoint2PointConstraint(a, b, pivot_A, pivot_B) {
+    if (m_useSolveConstraintObsolete) {
+      throw std::logic_error("LatchJoint: Bullet's obsolete point-joint solve is on");
+    }
+  }
+  void buildJacobian() override {}
+};
+
 }  // namespace
 
 ConstraintBoom::ConstraintBoom(World& world, const ConstraintBoomParams& params, TankerPath tanker,
@@ -330,8 +347,7 @@ void ConstraintBoom::latch(double t_latch_s) {
   const btVector3 pivot_A(0.5 * params_.bodies.telescope_length_m, 0, 0);
   const btVector3 p_W = telescope_->getCenterOfMassTransform() * pivot_A;
   const btVector3 pivot_B = ownship_.bullet().getCenterOfMassTransform().inverse() * p_W;
-  p2p_ =
-      std::make_unique<btPoint2PointConstraint>(*telescope_, ownship_.bullet(), pivot_A, pivot_B);
+  p2p_ = std::make_unique<LatchJoint>(*telescope_, ownship_.bullet(), pivot_A, pivot_B);
   p2p_->setParam(BT_CONSTRAINT_ERP, params_.uarrsi_erp);
   *feedback_ = btJointFeedback();
   p2p_->setJointFeedback(feedback_.get());
