@@ -200,7 +200,9 @@ struct Mechanism {
   std::vector<std::unique_ptr<btRigidBody>> bodies;
   std::vector<std::unique_ptr<btTypedConstraint>> joints;
 
-  explicit Mechanism(bool fast_build) {
+  /// aligned: the kinematic body and the gimbal's frame on it keep the world's axes (exact zeros
+  /// and ones in its rows, so products of its zero J M^-1 rows give signed zeros).
+  Mechanism(bool fast_build, bool aligned) : aligned_(aligned) {
     config = std::make_unique<btDefaultCollisionConfiguration>();
     dispatcher = std::make_unique<btCollisionDispatcher>(config.get());
     broadphase = std::make_unique<btDbvtBroadphase>();
@@ -215,7 +217,9 @@ struct Mechanism {
       btTransform tr;
       tr.setIdentity();
       tr.setOrigin(p);
-      tr.setRotation(btQuaternion(btVector3(0.3, 1.0, 0.2).normalized(), 0.1 * p.x()));
+      if (mass > 0.0 || !aligned) {
+        tr.setRotation(btQuaternion(btVector3(0.3, 1.0, 0.2).normalized(), 0.1 * p.x() + 0.2));
+      }
       b->setWorldTransform(tr);
       b->setActivationState(DISABLE_DEACTIVATION);
       world->addRigidBody(b.get(), btBroadphaseProxy::DefaultFilter, 0);
@@ -236,7 +240,8 @@ struct Mechanism {
     auto point_in = [](const btRigidBody* b, const btVector3& p_W) {
       return b->getCenterOfMassTransform().inverse() * p_W;
     };
-    btTransform pivot_W(btQuaternion(btVector3(0, 1, 0), 0.4), btVector3(1, 0, 0.5));
+    btTransform pivot_W(btQuaternion(btVector3(0, 1, 0), aligned ? 0.0 : 0.4),
+                        btVector3(1, 0, 0.5));
     auto gimbal = std::make_unique<btGeneric6DofSpring2Constraint>(
         *kin, *tube, frame_in(kin, pivot_W), frame_in(tube, pivot_W), RO_XYZ);
     gimbal->setLinearLowerLimit(btVector3(0, 0, 0));
@@ -291,7 +296,7 @@ struct Mechanism {
     // The kinematic body moves (Bullet gives it the velocity of that move, as for the tanker).
     btTransform tr = bodies[0]->getWorldTransform();
     tr.setOrigin(tr.getOrigin() + btVector3(0.02, 0.0, 0.001 * std::sin(0.03 * k)));
-    tr.setRotation(tr.getRotation() * btQuaternion(btVector3(0, 0, 1), 1e-4));
+    if (!aligned_) tr.setRotation(tr.getRotation() * btQuaternion(btVector3(0, 0, 1), 1e-4));
     bodies[0]->setWorldTransform(tr);
     // Loads that change every substep, as the boom's joint loads do.
     bodies[1]->applyTorque(btVector3(0, 2e3 * std::sin(0.1 * k), 1e3));
@@ -299,6 +304,7 @@ struct Mechanism {
     bodies[3]->applyTorque(btVector3(100, 0, -200 * std::sin(0.05 * k)));
     world->stepSimulation(1.0 / 240.0, 1, 1.0 / 240.0);
   }
+  bool aligned_;
 };
 
 void expect_same_bits(const btVectorXu& a, const btVectorXu& b, const char* what) {
@@ -308,9 +314,11 @@ void expect_same_bits(const btVectorXu& a, const btVectorXu& b, const char* what
   }
 }
 
-TEST(MlcpSolver, OwnMatrixBuildIsBulletsBitForBit) {
-  Mechanism fast(true);
-  Mechanism stock(false);
+class MlcpSolverBuild : public ::testing::TestWithParam<bool> {};
+
+TEST_P(MlcpSolverBuild, OwnMatrixBuildIsBulletsBitForBit) {
+  Mechanism fast(true, GetParam());
+  Mechanism stock(false, GetParam());
   int bounded = 0;  // substeps with a bounded row (the hinge at its stop)
   for (int k = 0; k < 240; ++k) {
     fast.step(k);
@@ -352,6 +360,8 @@ TEST(MlcpSolver, OwnMatrixBuildIsBulletsBitForBit) {
   EXPECT_EQ(stock.solver->fast_builds(), 0);
   EXPECT_EQ(fast.solver->getNumFallbacks(), 0);
 }
+
+INSTANTIATE_TEST_SUITE_P(TurnedAndAligned, MlcpSolverBuild, ::testing::Bool());
 
 }  // namespace
 }  // namespace aar
