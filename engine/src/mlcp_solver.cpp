@@ -60,6 +60,7 @@ bool DantzigMlcp::solveMLCP(const btMatrixXu& A, const btVectorXu& b, btVectorXu
 }
 
 bool MlcpSolver::solveMLCP(const btContactSolverInfo& infoGlobal) {
+  zero_split_ = false;
   if (m_A.rows() == 0) {
     return true;
   }
@@ -67,7 +68,6 @@ bool MlcpSolver::solveMLCP(const btContactSolverInfo& infoGlobal) {
                            infoGlobal.m_numIterations)) {
     return false;
   }
-  zero_split_ = false;
   if (!infoGlobal.m_splitImpulse) {
     return true;
   }
