@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <stdexcept>
 #include <string>
 
@@ -82,6 +83,23 @@ Vec3 chord_velocity(const Vec3& v_cg, const Vec3& w, const Vec3& r_W, double h) 
   const Eigen::AngleAxisd back(-angle, w.normalized());
   return v_cg + (r_W - back * r_W) / h;
 }
+
+/// The spherical joint at the UARRSI: a btPoint2PointConstraint whose buildJacobian does
+/// nothing. btSequentialImpulseConstraintSolver calls buildJacobian on every constraint every
+/// substep; the point joint's fills three btJacobianEntry rows (m_jac) that only Bullet's
+/// obsolete solve path reads, and zeroes the applied impulse, which the solver zeroes again right
+/// after the call. With that path off (m_useSolveConstraintObsolete false, checked) the rows the
+/// solver uses come from getInfo1/getInfo2 as before: the same joint, 0.7k instructions less.
+class LatchJoint final : public btPoint2PointConstraint {
+ public:
+  LatchJoint(btRigidBody& a, btRigidBody& b, const btVector3& pivot_A, const btVector3& pivot_B)
+      : btPoint2PointConstraint(a, b, pivot_A, pivot_B) {
+    if (m_useSolveConstraintObsolete) {
+      throw std::logic_error("LatchJoint: Bullet's obsolete point-joint solve is on");
+    }
+  }
+  void buildJacobian() override {}
+};
 
 }  // namespace
 
@@ -258,6 +276,38 @@ JointState ConstraintBoom::joint_state() const {
 }
 
 JointState ConstraintBoom::joint_state_in(const TankerFrame& tf) const {
+  std::array<double, 48> key;
+  std::size_t k = 0;
+  auto put = [&](const double* v, std::size_t n) {
+    for (std::size_t i = 0; i < n; ++i) key[k++] = v[i];
+  };
+  auto put_bt = [&](const btVector3& v) {
+    for (int i = 0; i < 3; ++i) key[k++] = v[i];
+  };
+  put(tf.R_W_TB.data(), 9);
+  put(tf.p_W.data(), 3);
+  put(tf.v_W.data(), 3);
+  put(tf.w_W.data(), 3);
+  const btTransform& tube = tube_->getCenterOfMassTransform();
+  const btTransform& tel = telescope_->getCenterOfMassTransform();
+  for (int r = 0; r < 3; ++r) {
+    put_bt(tube.getBasis()[r]);
+    put_bt(tel.getBasis()[r]);
+  }
+  put_bt(tube_->getAngularVelocity());
+  put_bt(tel.getOrigin());
+  put_bt(telescope_->getLinearVelocity());
+  put_bt(telescope_->getAngularVelocity());
+  if (!joint_memo_.valid ||
+      std::memcmp(key.data(), joint_memo_.key.data(), sizeof(double) * key.size()) != 0) {
+    joint_memo_.key = key;
+    joint_memo_.value = compute_joint_state_in(tf);
+    joint_memo_.valid = true;
+  }
+  return joint_memo_.value;
+}
+
+JointState ConstraintBoom::compute_joint_state_in(const TankerFrame& tf) const {
   const auto& [R_W_TB, p_T, v_T, w_T] = tf;
   const Mat3 R_W_BM = to_eigen_matrix(tube_->getCenterOfMassTransform().getBasis());
   const Vec3 p_noz = p_W_nozzle();
@@ -297,8 +347,7 @@ void ConstraintBoom::latch(double t_latch_s) {
   const btVector3 pivot_A(0.5 * params_.bodies.telescope_length_m, 0, 0);
   const btVector3 p_W = telescope_->getCenterOfMassTransform() * pivot_A;
   const btVector3 pivot_B = ownship_.bullet().getCenterOfMassTransform().inverse() * p_W;
-  p2p_ =
-      std::make_unique<btPoint2PointConstraint>(*telescope_, ownship_.bullet(), pivot_A, pivot_B);
+  p2p_ = std::make_unique<LatchJoint>(*telescope_, ownship_.bullet(), pivot_A, pivot_B);
   p2p_->setParam(BT_CONSTRAINT_ERP, params_.uarrsi_erp);
   *feedback_ = btJointFeedback();
   p2p_->setJointFeedback(feedback_.get());
