@@ -139,5 +139,39 @@ TEST(AnalyticalLaw, PaperFormDiffersFromTheExactByCosPsiInThePitchForce) {
   EXPECT_LT((sh.M_OB_exact_Nm - p.geometry.p_OB_uarrsi_m.cross(sh.F_OB_exact_N)).norm(), 1e-6);
 }
 
+// The plugin runs the overloads taking the geometry's rotations every substep; the tests above
+// check the geometry-only ones. They must agree bit for bit, at an azimuth and theta_B where the
+// rotations matter.
+TEST(AnalyticalLaw, RotationOverloadsGiveBitForBitTheSameNumbers) {
+  BoomParams p;
+  p.K_rtheta = 3e5;
+  p.K_rpsi = 2e5;
+  p.K_x = 4e4;
+  p.geometry.nominal_azimuth_rad = -9.0 * kDeg;
+  p.geometry.theta_B_rad = -27.0 * kDeg;
+  p.options.moment_model = MomentModel::kPaper;
+  const GeometryRotations rot = geometry_rotations(p.geometry);
+  const JointState s = pose();
+  const BoomCoordinates q = analytical_coordinates(p.geometry, s);
+  const BoomCoordinates q_rot = analytical_coordinates(p.geometry, rot, s);
+  EXPECT_EQ(q.theta_rad, q_rot.theta_rad);
+  EXPECT_EQ(q.psi_dot_radps, q_rot.psi_dot_radps);
+  EXPECT_EQ(q.azimuth_rad, q_rot.azimuth_rad);
+  const Vec3 F = analytical_exact_tip_force_TB(p, q, 0.7);
+  ASSERT_GT(F.norm(), 1e3);
+  EXPECT_EQ(F, analytical_exact_tip_force_TB(p, rot, q_rot, 0.7));
+  Vec3 F_out;
+  const JointLoads l = analytical_joint_loads(p, rot, s, q_rot, 0.7, &F_out);
+  EXPECT_EQ(l.vec(), analytical_joint_loads(p, s, 0.7).vec());
+  EXPECT_EQ(F_out, F);
+  const Mat3 R_W_OB = dcm_2(0.05).transpose();
+  const ShadowLoads a = shadow_loads(p, s, Mat3::Identity(), R_W_OB, 0.7, 0.6);
+  const ShadowLoads b = shadow_loads(p, rot, q_rot, F, Mat3::Identity(), R_W_OB, 0.7, 0.6);
+  EXPECT_EQ(a.F_OB_paper_N, b.F_OB_paper_N);
+  EXPECT_EQ(a.M_OB_paper_Nm, b.M_OB_paper_Nm);
+  EXPECT_EQ(a.F_OB_exact_N, b.F_OB_exact_N);
+  EXPECT_EQ(a.M_OB_exact_Nm, b.M_OB_exact_Nm);
+}
+
 }  // namespace
 }  // namespace aar::boom

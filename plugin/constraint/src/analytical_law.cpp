@@ -14,14 +14,19 @@ ConstraintBoomGeometry constraint_geometry_of(const BoomGeometry& g) noexcept {
 }
 
 BoomCoordinates analytical_coordinates(const BoomGeometry& g, const JointState& s) noexcept {
+  return analytical_coordinates(g, geometry_rotations(g), s);
+}
+
+BoomCoordinates analytical_coordinates(const BoomGeometry& g, const GeometryRotations& rot,
+                                       const JointState& s) noexcept {
   const ConstraintBoomGeometry c = constraint_geometry_of(g);
   const Mat3 J = nozzle_jacobian_TB(c, s.q());
   // p_TB_nozzle(c, s.q()) from the same sines and cosines: the pivot plus d u, u = -J.col(2).
   const Vec3 u = -J.col(2);
   const Vec3 p_TB = (c.p_TB_pivot_m + (c.length_full_m - s.x_m) * u) - g.p_TB_pivot_m;
   const Vec3 v_TB = J * s.q_dot();
-  const Mat3 R_TP_TB = R_TB_TP(g).transpose();
-  return coordinates_from_nozzle(g, R_TP_TB * p_TB, R_TP_TB * v_TB);
+  const Mat3 R_TP_TB = rot.R_TB_TP.transpose();
+  return coordinates_from_nozzle(g, rot, R_TP_TB * p_TB, R_TP_TB * v_TB);
 }
 
 JointState constraint_joint_state(const BoomGeometry& g, const BoomCoordinates& q) noexcept {
@@ -41,6 +46,11 @@ JointState constraint_joint_state(const BoomGeometry& g, const BoomCoordinates& 
 
 Vec3 analytical_exact_tip_force_TB(const BoomParams& p, const BoomCoordinates& q_a,
                                    double F_rmp) noexcept {
+  return analytical_exact_tip_force_TB(p, geometry_rotations(p.geometry), q_a, F_rmp);
+}
+
+Vec3 analytical_exact_tip_force_TB(const BoomParams& p, const GeometryRotations& rot,
+                                   const BoomCoordinates& q_a, double F_rmp) noexcept {
   BoomParams exact = p;
   exact.options.tip_force_model = TipForceModel::kExact;
   exact.options.length_model = LengthModel::kCurrent;
@@ -49,17 +59,18 @@ Vec3 analytical_exact_tip_force_TB(const BoomParams& p, const BoomCoordinates& q
   gf.tau_psi_Nm *= F_rmp;
   gf.F_x_N *= F_rmp;
   const Vec3 F_TR = F_TR_from_generalised(exact, q_a, gf);
-  return R_TB_TP(p.geometry) * (q_a.R_TP_TR * F_TR);
+  return rot.R_TB_TP * (q_a.R_TP_TR * F_TR);
 }
 
 JointLoads analytical_joint_loads(const BoomParams& p, const JointState& s, double F_rmp) noexcept {
-  return analytical_joint_loads(p, s, analytical_coordinates(p.geometry, s), F_rmp);
+  const GeometryRotations rot = geometry_rotations(p.geometry);
+  return analytical_joint_loads(p, rot, s, analytical_coordinates(p.geometry, rot, s), F_rmp);
 }
 
-JointLoads analytical_joint_loads(const BoomParams& p, const JointState& s,
-                                  const BoomCoordinates& q_a, double F_rmp,
+JointLoads analytical_joint_loads(const BoomParams& p, const GeometryRotations& rot,
+                                  const JointState& s, const BoomCoordinates& q_a, double F_rmp,
                                   Vec3* F_TB_exact) noexcept {
-  const Vec3 F_TB = analytical_exact_tip_force_TB(p, q_a, F_rmp);
+  const Vec3 F_TB = analytical_exact_tip_force_TB(p, rot, q_a, F_rmp);
   if (F_TB_exact != nullptr) {
     *F_TB_exact = F_TB;
   }
@@ -75,17 +86,18 @@ JointLoads analytical_joint_loads(const BoomParams& p, const JointState& s,
 
 ShadowLoads shadow_loads(const BoomParams& p, const JointState& s, const Mat3& R_W_TB,
                          const Mat3& R_W_OB, double F_rmp, double M_rmp) noexcept {
-  const BoomCoordinates q_a = analytical_coordinates(p.geometry, s);
-  return shadow_loads(p, q_a, analytical_exact_tip_force_TB(p, q_a, F_rmp), R_W_TB, R_W_OB, F_rmp,
-                      M_rmp);
+  const GeometryRotations rot = geometry_rotations(p.geometry);
+  const BoomCoordinates q_a = analytical_coordinates(p.geometry, rot, s);
+  return shadow_loads(p, rot, q_a, analytical_exact_tip_force_TB(p, rot, q_a, F_rmp), R_W_TB,
+                      R_W_OB, F_rmp, M_rmp);
 }
 
-ShadowLoads shadow_loads(const BoomParams& p, const BoomCoordinates& q_a, const Vec3& F_TB_exact,
-                         const Mat3& R_W_TB, const Mat3& R_W_OB, double F_rmp,
-                         double M_rmp) noexcept {
+ShadowLoads shadow_loads(const BoomParams& p, const GeometryRotations& rot,
+                         const BoomCoordinates& q_a, const Vec3& F_TB_exact, const Mat3& R_W_TB,
+                         const Mat3& R_W_OB, double F_rmp, double M_rmp) noexcept {
   ShadowLoads out;
   out.coordinates = q_a;
-  const BoomLoads paper = boom_loads(p, out.coordinates, R_W_TB, R_W_OB);
+  const BoomLoads paper = boom_loads(p, rot, out.coordinates, R_W_TB, R_W_OB);
   out.F_OB_paper_N = F_rmp * paper.F_OB_N;
   out.M_OB_paper_Nm = M_rmp * paper.M_OB_Nm;
   out.F_OB_exact_N = R_W_OB.transpose() * (R_W_TB * F_TB_exact);

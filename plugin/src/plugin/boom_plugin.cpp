@@ -112,6 +112,7 @@ static_assert(sizeof(aar::boom::JointState) == 6 * sizeof(double), "JointState h
 class CoordinatesMemo {
  public:
   aar::boom::BoomCoordinates operator()(const aar::boom::BoomGeometry& g,
+                                        const aar::boom::GeometryRotations& rot,
                                         const aar::boom::JointState& s) {
     for (Entry& e : entries_) {
       if (e.valid && same_bits(e.in, s)) return e.out;
@@ -119,7 +120,7 @@ class CoordinatesMemo {
     Entry& e = entries_[next_];
     next_ = 1 - next_;
     e.in = s;
-    e.out = aar::boom::analytical_coordinates(g, s);
+    e.out = aar::boom::analytical_coordinates(g, rot, s);
     e.valid = true;
     return e.out;
   }
@@ -182,6 +183,7 @@ class BoomPlugin final : public aar::PluginInstance, public aar::StepObserver {
         events_(ctx.events),
         spec_(aar::boom::read_boom_section(ctx.section, host_geometry(ctx))),
         params_(spec_.params),
+        rot_(aar::boom::geometry_rotations(params_.geometry)),
         loads_enabled_(ctx.loads_enabled) {
     if (spec_.model == BoomModel::kConstraint) {
       if (ctx.tanker_path == nullptr) {
@@ -390,7 +392,8 @@ class BoomPlugin final : public aar::PluginInstance, public aar::StepObserver {
       law_memo_.s = s;
       law_memo_.F_rmp = aar::boom::ramp(params_.F_rmpinit, params_.t_rmp, since);
       law_memo_.valid = true;
-      return aar::boom::analytical_joint_loads(params_, s, coordinates_(params_.geometry, s),
+      return aar::boom::analytical_joint_loads(params_, rot_, s,
+                                               coordinates_(params_.geometry, rot_, s),
                                                law_memo_.F_rmp, &law_memo_.F_TB_exact);
     });
     boom_->set_substep_callback(
@@ -427,13 +430,13 @@ class BoomPlugin final : public aar::PluginInstance, public aar::StepObserver {
       // Loads disabled: no joint, the hold controller follows the UARRSI; the shadow is evaluated
       // on the UARRSI's coordinates (what the latched boom would have).
       const aar::boom::JointState q = s.latched ? s.joint : boom_->uarrsi_coordinates();
-      const aar::boom::BoomCoordinates q_a = coordinates_(params_.geometry, q);
+      const aar::boom::BoomCoordinates q_a = coordinates_(params_.geometry, rot_, q);
       const Vec3 F_TB_exact =
           law_memo_.valid && same_bits(law_memo_.s, q) && same_bits(law_memo_.F_rmp, r.F_rmp)
               ? law_memo_.F_TB_exact
-              : aar::boom::analytical_exact_tip_force_TB(params_, q_a, r.F_rmp);
-      r.shadow = aar::boom::shadow_loads(params_, q_a, F_TB_exact, s.R_W_TB, ownship_.R_W_OB(),
-                                         r.F_rmp, r.M_rmp);
+              : aar::boom::analytical_exact_tip_force_TB(params_, rot_, q_a, r.F_rmp);
+      r.shadow = aar::boom::shadow_loads(params_, rot_, q_a, F_TB_exact, s.R_W_TB,
+                                         ownship_.R_W_OB(), r.F_rmp, r.M_rmp);
       r.coordinates = r.shadow.coordinates;
       if (s.latched) {
         r.F_OB_boom_N = s.F_OB_on_ownship;
@@ -445,7 +448,7 @@ class BoomPlugin final : public aar::PluginInstance, public aar::StepObserver {
       }
       time_latched_s_ += dt;
     } else {
-      r.coordinates = coordinates_(params_.geometry, s.joint);
+      r.coordinates = coordinates_(params_.geometry, rot_, s.joint);
     }
     law_memo_.valid = false;  // a law result is for its own substep only
     rec_ = r;
@@ -466,8 +469,9 @@ class BoomPlugin final : public aar::PluginInstance, public aar::StepObserver {
     in.t_s = t_end;
     in.nozzle_distance_m = d.norm();
     in.closure_rate_mps = in.nozzle_distance_m > 0.0 ? -d.dot(v) / in.nozzle_distance_m : 0.0;
-    const aar::boom::BoomCoordinates q_env = coordinates_(
-        params_.geometry, boom_->latched() ? boom_->joint_state() : boom_->uarrsi_coordinates());
+    const aar::boom::BoomCoordinates q_env =
+        coordinates_(params_.geometry, rot_,
+                     boom_->latched() ? boom_->joint_state() : boom_->uarrsi_coordinates());
     in.elevation_rad = q_env.elevation_rad;
     in.azimuth_rad = q_env.azimuth_rad;
     in.length_m = q_env.length_m;
@@ -545,6 +549,9 @@ class BoomPlugin final : public aar::PluginInstance, public aar::StepObserver {
   aar::EventLog& events_;
   aar::boom::BoomSpec spec_;
   BoomParams params_;  ///< the live parameters (set_parameter changes them)
+  /// geometry_rotations(params_.geometry); the geometry is fixed for the run (set_parameter
+  /// changes only the tuning).
+  aar::boom::GeometryRotations rot_;
   bool loads_enabled_ = true;
   std::unique_ptr<aar::boom::AnalyticalBoomAction> action_;  ///< none / analytical
   std::unique_ptr<aar::boom::ConstraintBoom> boom_;          ///< constraint

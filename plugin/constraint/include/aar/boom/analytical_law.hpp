@@ -30,6 +30,10 @@ ConstraintBoomGeometry constraint_geometry_of(const BoomGeometry& g) noexcept;
 
 /// Analytical coordinates and rates of the physical boom pose given in constraint coordinates.
 BoomCoordinates analytical_coordinates(const BoomGeometry& g, const JointState& s) noexcept;
+/// The same with the geometry's rotations worked out already (rot = geometry_rotations(g)): the
+/// same numbers, without their sines and cosines. Likewise every overload below taking `rot`.
+BoomCoordinates analytical_coordinates(const BoomGeometry& g, const GeometryRotations& rot,
+                                       const JointState& s) noexcept;
 
 /// Constraint coordinates and rates of the physical boom pose given in analytical coordinates.
 JointState constraint_joint_state(const BoomGeometry& g, const BoomCoordinates& q) noexcept;
@@ -38,6 +42,8 @@ JointState constraint_joint_state(const BoomGeometry& g, const BoomCoordinates& 
 /// factor F_rmp: J_a^-T (F_rmp tau_a) with the current length (no paper simplification).
 Vec3 analytical_exact_tip_force_TB(const BoomParams& p, const BoomCoordinates& q_a,
                                    double F_rmp) noexcept;
+Vec3 analytical_exact_tip_force_TB(const BoomParams& p, const GeometryRotations& rot,
+                                   const BoomCoordinates& q_a, double F_rmp) noexcept;
 
 /// The analytical law as the constraint boom's joint loads (ConstraintBoom::set_law): the nine
 /// parameters' spring-dampers on the analytical coordinates of pose s, times F_rmp, mapped to
@@ -45,8 +51,8 @@ Vec3 analytical_exact_tip_force_TB(const BoomParams& p, const BoomCoordinates& q
 JointLoads analytical_joint_loads(const BoomParams& p, const JointState& s, double F_rmp) noexcept;
 /// The same with q_a = analytical_coordinates(p.geometry, s) already at hand (the same numbers);
 /// F_TB_exact, if given, receives the nozzle force it maps (analytical_exact_tip_force_TB).
-JointLoads analytical_joint_loads(const BoomParams& p, const JointState& s,
-                                  const BoomCoordinates& q_a, double F_rmp,
+JointLoads analytical_joint_loads(const BoomParams& p, const GeometryRotations& rot,
+                                  const JointState& s, const BoomCoordinates& q_a, double F_rmp,
                                   Vec3* F_TB_exact = nullptr) noexcept;
 
 /// The shadow evaluation of one substep: the analytical model on the constraint run's own
@@ -64,8 +70,8 @@ ShadowLoads shadow_loads(const BoomParams& p, const JointState& s, const Mat3& R
                          const Mat3& R_W_OB, double F_rmp, double M_rmp) noexcept;
 /// The same from q_a = analytical_coordinates(p.geometry, s) and
 /// F_TB_exact = analytical_exact_tip_force_TB(p, q_a, F_rmp) already at hand (the same numbers).
-ShadowLoads shadow_loads(const BoomParams& p, const BoomCoordinates& q_a, const Vec3& F_TB_exact,
-                         const Mat3& R_W_TB, const Mat3& R_W_OB, double F_rmp,
-                         double M_rmp) noexcept;
+ShadowLoads shadow_loads(const BoomParams& p, const GeometryRotations& rot,
+                         const BoomCoordinates& q_a, const Vec3& F_TB_exact, const Mat3& R_W_TB,
+                         const Mat3& R_W_OB, double F_rmp, double M_rmp) noexcept;
 
 }  // namespace aar::boom
