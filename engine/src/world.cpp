@@ -16,6 +16,105 @@
 #include "aar/mlcp_solver.hpp"
 
 namespace aar {
+namespace {
+
+// Bullet's broadphase pairs two proxies only if each one's group meets the other's mask (or a
+// custom overlap filter says so). A body added with collides = false has mask 0: it can never be
+// in a pair, so its AABB, its predicted transform and the pair search are never used. Bullet
+// still computes them every substep (updateAabbs alone cost 3.5 k instructions per substep with
+// the constraint boom's bodies). This world skips that work for such bodies and does everything
+// else exactly as btDiscreteDynamicsWorld; bodies that can collide take Bullet's own path.
+class LeanDynamicsWorld final : public btDiscreteDynamicsWorld {
+ public:
+  using btDiscreteDynamicsWorld::btDiscreteDynamicsWorld;
+
+  void updateAabbs() override {
+    const bool filtered = has_filter_callback();
+    for (int i = 0; i < m_collisionObjects.size(); ++i) {
+      btCollisionObject* o = m_collisionObjects[i];
+      if ((m_forceUpdateAllAabbs || o->isActive()) && (filtered || !skippable(o))) {
+        updateSingleAabb(o);
+      }
+    }
+  }
+
+  void performDiscreteCollisionDetection() override {
+    // With fewer than two objects that may pair and no pair left over, the pair search and the
+    // dispatch can find nothing.
+    if (!has_filter_callback() &&
+        getBroadphase()->getOverlappingPairCache()->getNumOverlappingPairs() == 0) {
+      int may_pair = 0;
+      for (int i = 0; i < m_collisionObjects.size() && may_pair < 2; ++i) {
+        may_pair += never_pairs(m_collisionObjects[i]) ? 0 : 1;
+      }
+      if (may_pair < 2) {
+        updateAabbs();
+        return;
+      }
+    }
+    btDiscreteDynamicsWorld::performDiscreteCollisionDetection();
+  }
+
+ protected:
+  void predictUnconstraintMotion(btScalar dt) override {
+    // Bullet predicts the transform into the interpolation transform only for the AABB of
+    // continuous collision detection; integrateTransforms overwrites it (proceedToTransform) for
+    // every active dynamic body. Damping is applied as Bullet does.
+    const bool filtered = has_filter_callback();
+    for (int i = 0; i < m_nonStaticRigidBodies.size(); ++i) {
+      btRigidBody* body = m_nonStaticRigidBodies[i];
+      if (!body->isStaticOrKinematicObject()) {
+        body->applyDamping(dt);
+        if (filtered || !skippable(body)) {
+          body->predictIntegratedTransform(dt, body->getInterpolationWorldTransform());
+        }
+      }
+    }
+  }
+
+  void createPredictiveContacts(btScalar dt) override {
+    // Bullet predicts every body's motion here and uses it only for a body with a CCD motion
+    // threshold (0 by default): the others only get their hit fraction reset.
+    releasePredictiveContacts();
+    for (int i = 0; i < m_nonStaticRigidBodies.size(); ++i) {
+      btRigidBody* body = m_nonStaticRigidBodies[i];
+      if (getDispatchInfo().m_useContinuous && body->getCcdSquareMotionThreshold() != 0) {
+        createPredictiveContactsInternal(&body, 1, dt);
+      } else {
+        body->setHitFraction(1);
+      }
+    }
+  }
+
+ private:
+  bool has_filter_callback() {
+    return getBroadphase()->getOverlappingPairCache()->getOverlapFilterCallback() != nullptr;
+  }
+  static bool never_pairs(const btCollisionObject* o) {
+    const btBroadphaseProxy* h = o->getBroadphaseHandle();
+    return h != nullptr && h->m_collisionFilterMask == 0;
+  }
+  // A body whose AABB and predicted transform no one reads. Bullet's AABB update also takes a
+  // body out of the simulation (DISABLE_SIMULATION) when its AABB overflows (a non-finite or
+  // absurd state); such states keep Bullet's path so that this still happens. The bounds leave a
+  // margin of orders of magnitude to Bullet's 1e6 m AABB limit for any aircraft-sized shape.
+  static bool skippable(const btCollisionObject* o) {
+    if (!never_pairs(o) || o->getActivationState() != DISABLE_DEACTIVATION) {
+      return false;
+    }
+    const btRigidBody* b = btRigidBody::upcast(o);
+    if (b == nullptr) {
+      return false;
+    }
+    const btVector3& p = b->getWorldTransform().getOrigin();
+    const btScalar v2 = b->getLinearVelocity().length2();
+    const btScalar w2 = b->getAngularVelocity().length2();
+    return std::isfinite(p.x()) && std::isfinite(p.y()) && std::isfinite(p.z()) && v2 < 1e8 &&
+           w2 < 1e6;
+  }
+};
+
+}  // namespace
 
 std::unique_ptr<btCollisionConfiguration> small_collision_configuration() {
   btDefaultCollisionConstructionInfo cci;
@@ -35,20 +134,20 @@ World::World(const WorldParams& params) : params_(params) {
   switch (params_.solver) {
     case SolverKind::kSequentialImpulse:
       solver_ = std::make_unique<btSequentialImpulseConstraintSolver>();
-      world_ = std::make_unique<btDiscreteDynamicsWorld>(dispatcher_.get(), broadphase_.get(),
-                                                         solver_.get(), collision_config_.get());
+      world_ = std::make_unique<LeanDynamicsWorld>(dispatcher_.get(), broadphase_.get(),
+                                                   solver_.get(), collision_config_.get());
       break;
     case SolverKind::kMlcpDantzig:
       mlcp_inner_ = std::make_unique<DantzigMlcp>();
       solver_ = std::make_unique<MlcpSolver>(mlcp_inner_.get());
-      world_ = std::make_unique<btDiscreteDynamicsWorld>(dispatcher_.get(), broadphase_.get(),
-                                                         solver_.get(), collision_config_.get());
+      world_ = std::make_unique<LeanDynamicsWorld>(dispatcher_.get(), broadphase_.get(),
+                                                   solver_.get(), collision_config_.get());
       break;
     case SolverKind::kMlcpDantzigStock:
       mlcp_inner_ = std::make_unique<btDantzigSolver>();
       solver_ = std::make_unique<btMLCPSolver>(mlcp_inner_.get());
-      world_ = std::make_unique<btDiscreteDynamicsWorld>(dispatcher_.get(), broadphase_.get(),
-                                                         solver_.get(), collision_config_.get());
+      world_ = std::make_unique<LeanDynamicsWorld>(dispatcher_.get(), broadphase_.get(),
+                                                   solver_.get(), collision_config_.get());
       break;
     case SolverKind::kMultiBody: {
       auto mb_solver = std::make_unique<btMultiBodyConstraintSolver>();
