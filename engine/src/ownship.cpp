@@ -1,6 +1,8 @@
 #include "aar/ownship.hpp"
 
+#include <algorithm>
 #include <cstdio>
+#include <cstring>
 
 #include "aar/flight_model.hpp"
 #include "aar/units.hpp"
@@ -12,6 +14,52 @@ Ownship::Ownship(const AircraftParams& params, RigidBody* body, EventLog* events
     : p_(params), body_(body), events_(events) {
   engines_.spool.assign(p_.engine.engines.size(), 0.0);
   last_thrust_.assign(p_.engine.engines.size(), 0.0);
+  in_.engines = engines_;
+}
+
+Ownship::Key Ownship::key_of(const OwnshipInputs& in) {
+  Key k{};
+  std::size_t n = 0;
+  auto put = [&k, &n](const double* d, std::size_t count) {
+    std::memcpy(&k[n], d, count * sizeof(double));
+    n += count;
+  };
+  put(in.body.p_W_m.data(), 3);
+  put(in.body.v_W_mps.data(), 3);
+  put(in.body.R_W_OB.data(), 9);
+  put(in.body.w_OB_radps.data(), 3);
+  const AirState& a = in.airflow.air;
+  const double air[4] = {a.temperature_K, a.pressure_Pa, a.density_kgpm3, a.speed_of_sound_mps};
+  put(air, 4);
+  put(in.airflow.v_W_wind_mps.data(), 3);
+  put(in.airflow.v_OB_wake_mps.data(), 3);
+  put(in.airflow.w_OB_wake_radps.data(), 3);
+  const OwnshipControls& c = in.controls;
+  const double u[6] = {c.elevator_rad,   c.aileron_rad, c.rudder_rad,
+                       c.stabiliser_rad, c.throttle,    in.alpha_dot_radps};
+  put(u, 6);
+  return k;
+}
+
+const OwnshipInputs& Ownship::refresh_inputs() {
+  in_.body = body_->state();
+  in_.controls = controls_;
+  in_.engines.spool = engines_.spool;  // same size: no allocation
+  in_.airflow = airflow_;
+  in_.alpha_dot_radps = alpha_dot_;
+  in_.height_agl_m = -in_.body.p_W_m.z() - ground_altitude_m;
+  in_key_ = key_of(in_);
+  return in_;
+}
+
+const AeroState& Ownship::air_now() {
+  if (!air_valid_ ||
+      !std::equal(in_key_.begin(), in_key_.begin() + kAirKeyWords, air_key_.begin())) {
+    air_ = air_data(in_.body, in_.airflow);
+    air_key_ = in_key_;
+    air_valid_ = true;
+  }
+  return air_;
 }
 
 void Ownship::set_controls(const OwnshipControls& c) {
@@ -43,14 +91,19 @@ void Ownship::update_atmosphere() {
 }
 
 void Ownship::apply_aero(const SubstepContext& ctx) {
-  OwnshipInputs in = inputs();
+  refresh_inputs();
+  const AeroState& air = air_now();
   // alpha-dot by a backward difference over the last substep (the air data include the wake).
-  const double alpha = air_data(in.body, in.airflow).alpha_rad;
+  const double alpha = air.alpha_rad;
   alpha_dot_ = have_alpha_prev_ && ctx.dt_s > 0 ? (alpha - alpha_prev_) / ctx.dt_s : 0.0;
   alpha_prev_ = alpha;
   have_alpha_prev_ = true;
-  in.alpha_dot_radps = alpha_dot_;
-  const Wrench w = aero_loads(p_, in, &last_air_);
+  in_.alpha_dot_radps = alpha_dot_;
+  std::memcpy(&in_key_[kAeroKeyWords - 1], &alpha_dot_, sizeof(double));
+  const Wrench w = aero_loads(p_, in_, air, &last_air_);
+  free_air_ = last_air_;
+  free_air_key_ = in_key_;
+  free_air_valid_ = true;
   body_->apply_force_OB(w.F_OB_N);
   body_->apply_moment_OB(w.M_OB_Nm);
   if (last_air_.in_range != in_range_) {
@@ -70,7 +123,8 @@ void Ownship::apply_aero(const SubstepContext& ctx) {
 }
 
 void Ownship::apply_engines(const SubstepContext& ctx) {
-  const Wrench w = engine_loads(p_, inputs(), &last_thrust_);
+  refresh_inputs();
+  const Wrench w = engine_loads(p_, in_, air_now(), &last_thrust_);
   body_->apply_force_OB(w.F_OB_N);
   body_->apply_moment_OB(w.M_OB_Nm);
   // The spool state for the next substep (exact first-order lag over dt).
@@ -78,8 +132,15 @@ void Ownship::apply_engines(const SubstepContext& ctx) {
 }
 
 void Ownship::apply_ground_effect() {
-  OwnshipInputs in = inputs();
-  const Wrench w = ground_effect_loads(p_, in, &last_ge_);
+  refresh_inputs();
+  // The free-air lift the aero action found, if it ran at these very inputs (it did, unless
+  // switched off); otherwise worked out here.
+  if (!free_air_valid_ || in_key_ != free_air_key_) {
+    aero_loads(p_, in_, air_now(), &free_air_);
+    free_air_key_ = in_key_;
+    free_air_valid_ = true;
+  }
+  const Wrench w = ground_effect_loads(p_, in_, free_air_, &last_ge_);
   body_->apply_force_OB(w.F_OB_N);
   body_->apply_moment_OB(w.M_OB_Nm);
 }

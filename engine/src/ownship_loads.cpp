@@ -53,7 +53,12 @@ Mat3 R_OB_wind(double alpha, double beta) noexcept {
 }
 
 Wrench aero_loads(const AircraftParams& p, const OwnshipInputs& in, AeroState* out) {
-  AeroState s = air_data(in.body, in.airflow);
+  return aero_loads(p, in, air_data(in.body, in.airflow), out);
+}
+
+Wrench aero_loads(const AircraftParams& p, const OwnshipInputs& in, const AeroState& air,
+                  AeroState* out) {
+  AeroState s = air;
   const AeroCoefficients& c = p.aero;
   const OwnshipControls u = clamp_controls(in.controls, p.limits);
   Wrench w;
@@ -95,7 +100,11 @@ double available_thrust_N(const EngineParams& e, double sigma, double mach) noex
 }
 
 Wrench engine_loads(const AircraftParams& p, const OwnshipInputs& in, std::vector<double>* thrust) {
-  const AeroState s = air_data(in.body, in.airflow);
+  return engine_loads(p, in, air_data(in.body, in.airflow), thrust);
+}
+
+Wrench engine_loads(const AircraftParams& p, const OwnshipInputs& in, const AeroState& s,
+                    std::vector<double>* thrust) {
   const double sigma = in.airflow.air.density_kgpm3 / isa_sea_level_density();
   const double T_max = available_thrust_N(p.engine, sigma, s.mach);
   Wrench w;
@@ -118,10 +127,15 @@ Wrench engine_loads(const AircraftParams& p, const OwnshipInputs& in, std::vecto
 
 Wrench ground_effect_loads(const AircraftParams& p, const OwnshipInputs& in,
                            GroundEffectState* out) {
-  GroundEffectState g;
   AeroState s;
   // Free-air lift coefficient (the ground effect multiplies it).
   aero_loads(p, in, &s);
+  return ground_effect_loads(p, in, s, out);
+}
+
+Wrench ground_effect_loads(const AircraftParams& p, const OwnshipInputs& in, const AeroState& s,
+                           GroundEffectState* out) {
+  GroundEffectState g;
   g.h_over_b = std::max(in.height_agl_m, 0.0) / p.ref.b_m;
   const auto k = p.ground_effect.at(g.h_over_b);
   g.lift_factor = k[0];

@@ -10,6 +10,8 @@
 /// `OwnshipActions::add_to(world, wake)` does exactly that; the wake module (if any) fills
 /// `Ownship::airflow().v_OB_wake_mps / w_OB_wake_radps` after the atmosphere and before the aero.
 
+#include <array>
+#include <cstdint>
 #include <memory>
 #include <vector>
 
@@ -70,6 +72,18 @@ class Ownship {
   void apply_ground_effect();
 
  private:
+  // The bits of what air_data reads (body state 18, airflow 13), then of what the aero
+  // coefficients read besides (controls 5, alpha-dot 1): a derived value is reused only for
+  // inputs equal to the bit to those it was computed from, so reuse never changes a result.
+  static constexpr std::size_t kAirKeyWords = 31;
+  static constexpr std::size_t kAeroKeyWords = kAirKeyWords + 6;
+  using Key = std::array<std::uint64_t, kAeroKeyWords>;
+  /// in_ at the body's current state (what inputs() returns, without allocating).
+  const OwnshipInputs& refresh_inputs();
+  /// air_data(in_.body, in_.airflow), worked out once per distinct input.
+  const AeroState& air_now();
+  static Key key_of(const OwnshipInputs& in);
+
   AircraftParams p_;
   RigidBody* body_;
   EventLog* events_;
@@ -83,6 +97,16 @@ class Ownship {
   AeroState last_air_;
   std::vector<double> last_thrust_;
   GroundEffectState last_ge_;
+  // Per-substep work shared by the actions (each still switchable on its own): the inputs, their
+  // air data, and the free-air aero state the aero action found (which the ground effect needs).
+  OwnshipInputs in_;
+  Key in_key_{};
+  AeroState air_;
+  Key air_key_{};
+  bool air_valid_ = false;
+  AeroState free_air_;
+  Key free_air_key_{};
+  bool free_air_valid_ = false;
 };
 
 /// An Action calling one of the Ownship's per-substep steps.

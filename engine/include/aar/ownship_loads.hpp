@@ -72,6 +72,9 @@ struct Wrench {
 /// (-D, Y, -L) turned into OB, moments transferred from the aero reference point to the CG.
 /// `state` (optional) receives the air data and coefficients.
 Wrench aero_loads(const AircraftParams& p, const OwnshipInputs& in, AeroState* state = nullptr);
+/// The same, given `air = air_data(in.body, in.airflow)` already worked out (identical results).
+Wrench aero_loads(const AircraftParams& p, const OwnshipInputs& in, const AeroState& air,
+                  AeroState* state = nullptr);
 
 /// Available thrust per engine [N] at density ratio sigma and Mach (the documented lapse).
 double available_thrust_N(const EngineParams& e, double sigma, double mach) noexcept;
@@ -79,6 +82,9 @@ double available_thrust_N(const EngineParams& e, double sigma, double mach) noex
 /// Engine loads: each engine's thrust spool * T_max along its axis at its position.
 /// `thrust_N` (optional) receives the thrust of each engine.
 Wrench engine_loads(const AircraftParams& p, const OwnshipInputs& in,
+                    std::vector<double>* thrust_N = nullptr);
+/// The same, given `air = air_data(in.body, in.airflow)` already worked out (identical results).
+Wrench engine_loads(const AircraftParams& p, const OwnshipInputs& in, const AeroState& air,
                     std::vector<double>* thrust_N = nullptr);
 
 /// Ground-effect increments on the free-air aero: dCL = (kL - 1) CL, dCD = (kD - 1) CD_k CL^2 with
@@ -90,6 +96,10 @@ struct GroundEffectState {
 };
 Wrench ground_effect_loads(const AircraftParams& p, const OwnshipInputs& in,
                            GroundEffectState* state = nullptr);
+/// The same, given the free-air aero state `free_air` that aero_loads(p, in, &free_air) gives
+/// (identical results; the simulation's aero action has it already).
+Wrench ground_effect_loads(const AircraftParams& p, const OwnshipInputs& in,
+                           const AeroState& free_air, GroundEffectState* state = nullptr);
 
 /// First-order spool lag advanced exactly over dt: s += (throttle - s) (1 - exp(-dt / tau)).
 void advance_spool(const EngineParams& e, double throttle, double dt_s, EngineState* s) noexcept;
