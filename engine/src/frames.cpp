@@ -39,12 +39,23 @@ Mat3 dcm_321(double psi, double theta, double phi) noexcept {
   return r;
 }
 
+double euler_321_psi(const Mat3& R_B_A) noexcept {
+  return std::atan2(R_B_A(0, 1), R_B_A(0, 0));
+}
+
+double euler_321_theta(const Mat3& R_B_A) noexcept {
+  return std::asin(std::clamp(-R_B_A(0, 2), -1.0, 1.0));
+}
+
+double euler_321_phi(const Mat3& R_B_A) noexcept {
+  return std::atan2(R_B_A(1, 2), R_B_A(2, 2));
+}
+
 Euler321 euler_321_from_dcm(const Mat3& R_B_A) noexcept {
   Euler321 e;
-  const double s = std::clamp(-R_B_A(0, 2), -1.0, 1.0);
-  e.theta = std::asin(s);
-  e.phi = std::atan2(R_B_A(1, 2), R_B_A(2, 2));
-  e.psi = std::atan2(R_B_A(0, 1), R_B_A(0, 0));
+  e.theta = euler_321_theta(R_B_A);
+  e.phi = euler_321_phi(R_B_A);
+  e.psi = euler_321_psi(R_B_A);
   return e;
 }
 

@@ -21,7 +21,9 @@ OwnshipControls HoldPositionPilot::command(double t, double dt, const RigidBodyS
   const Vec3 v_held = b.v_W_mps + b.R_W_OB * b.w_OB_radps.cross(p_OB_held_);
   e_R_ = R_R_W * (tg.p_W_m - p_held);
   const Vec3 ed = R_R_W * (tg.v_W_mps - v_held);
-  const Euler321 eu = euler_321_from_dcm(b.R_W_OB.transpose());
+  // Pitch and roll attitude (the heading is not used).
+  const Mat3 R_OB_W = b.R_W_OB.transpose();
+  const double theta = euler_321_theta(R_OB_W), phi = euler_321_phi(R_OB_W);
   const Vec3& w = b.w_OB_radps;
 
   OwnshipControls c = trim_;
@@ -34,13 +36,13 @@ OwnshipControls HoldPositionPilot::command(double t, double dt, const RigidBodyS
                                    -k_.pitch_command_limit_rad, k_.pitch_command_limit_rad);
   const double theta_c = theta_trim_ + dtheta;
   // Elevator trailing edge down is nose down: theta above the command -> positive elevator.
-  c.elevator_rad = trim_.elevator_rad + k_.elevator_per_rad * (eu.theta - theta_c) +
-                   k_.elevator_per_radps * w.y();
+  c.elevator_rad =
+      trim_.elevator_rad + k_.elevator_per_rad * (theta - theta_c) + k_.elevator_per_radps * w.y();
   // Lateral: target to the right (e_y > 0) -> bank right.
   const double phi_c = std::clamp(k_.bank_rad_per_m * e_R_.y() + k_.bank_rad_per_mps * ed.y(),
                                   -k_.bank_command_limit_rad, k_.bank_command_limit_rad);
   c.aileron_rad =
-      trim_.aileron_rad + k_.aileron_per_rad * (phi_c - eu.phi) - k_.aileron_per_radps * w.x();
+      trim_.aileron_rad + k_.aileron_per_rad * (phi_c - phi) - k_.aileron_per_radps * w.x();
 
   int_x_ += e_R_.x() * dt;
   int_z_ += e_R_.z() * dt;

@@ -61,6 +61,10 @@ struct Euler321 {
   double phi = 0.0;    ///< roll [rad]
 };
 Euler321 euler_321_from_dcm(const Mat3& R_B_A) noexcept;
+/// One angle of euler_321_from_dcm(R_B_A), bit for bit, without working out the other two.
+double euler_321_psi(const Mat3& R_B_A) noexcept;
+double euler_321_theta(const Mat3& R_B_A) noexcept;
+double euler_321_phi(const Mat3& R_B_A) noexcept;
 
 /// Quaternion of the rotation R_A_B (takes B components to A components), normalised.
 Quat quat_from_rotation(const Mat3& R_A_B) noexcept;
