@@ -59,8 +59,8 @@ double WakeField::change_bound_mps(const Vec3& a, const Vec3& b) const noexcept 
   return max_gradient_.dot(d) + max_component_ * d.norm() / fade_m_;
 }
 
-void WakeField::locate(int a, double c, std::size_t* i, double* f) const noexcept {
-  const std::vector<double>& ax = a == 0 ? table_.x_m : a == 1 ? table_.y_m : table_.z_m;
+void WakeField::locate(const std::vector<double>& ax, int a, double c, std::size_t* i,
+                       double* f) const noexcept {
   const std::size_t last_cell = ax.size() - 2;
   std::size_t k;
   if (!std::isfinite(c)) {
@@ -83,9 +83,9 @@ void WakeField::locate(int a, double c, std::size_t* i, double* f) const noexcep
 Vec3 WakeField::interpolate_TB(const Vec3& p_TB) const noexcept {
   std::size_t ix, iy, iz;
   double fx, fy, fz;
-  locate(0, p_TB.x(), &ix, &fx);
-  locate(1, p_TB.y(), &iy, &fy);
-  locate(2, p_TB.z(), &iz, &fz);
+  locate(table_.x_m, 0, p_TB.x(), &ix, &fx);
+  locate(table_.y_m, 1, p_TB.y(), &iy, &fy);
+  locate(table_.z_m, 2, p_TB.z(), &iz, &fz);
   const std::size_t nz = table_.z_m.size();
   const std::size_t ny_nz = table_.y_m.size() * nz;
   const Vec3* v = table_.v_TB_mps.data() + table_.index(ix, iy, iz);
@@ -111,6 +111,10 @@ double WakeField::fade_factor(const Vec3& p_TB) const noexcept {
 
 Vec3 WakeField::velocity_TB(const Vec3& p_TB) const noexcept {
   if (!p_TB.allFinite()) return Vec3::Constant(std::nan(""));  // a NaN state stays visible
+  // Inside the box the fade factor is exactly 1 (distance 0) and 1 * v is v: skip both.
+  if ((p_TB.array() >= lo_.array()).all() && (p_TB.array() <= hi_.array()).all()) {
+    return interpolate_TB(p_TB);
+  }
   const double k = fade_factor(p_TB);
   if (k == 0.0) return Vec3::Zero();
   return k * interpolate_TB(p_TB);
