@@ -328,7 +328,7 @@ void Simulation::build_ownship() {
       PilotTarget pt;
       pt.p_W_m = T.p_W_point(p_TB_target);
       pt.v_W_mps = T.v_W_point(p_TB_target);
-      pt.heading_rad = euler_321_from_dcm(T.R_W_TB.transpose()).psi;
+      pt.heading_rad = euler_321_psi(T.R_W_TB.transpose());
       return pt;
     };
     pilot_ = std::make_unique<HoldPositionPilot>(spec_.pilot.gains, ownship_->base_controls,
@@ -369,19 +369,35 @@ void Simulation::add_columns() {
   TimeSeries& ts = series_;
   World* w = world_.get();
   RigidBody* b = body_;
+  RowValues* r = &row_;
+  const bool with_tanker = ownship_ && tanker_path_;
+  const Vec3 p_OB_uarrsi = ownship_ ? ownship_->params().p_OB_uarrsi_m : Vec3::Zero();
+  ts.set_before_sample([this, b, r, with_tanker, p_OB_uarrsi] {
+    r->p_W_m = b->p_W();
+    r->v_W_mps = b->v_W();
+    r->euler = b->euler();
+    r->w_OB_radps = b->w_OB();
+    if (with_tanker) {
+      const TankerState T = tanker_now();
+      const Vec3 p_TB = T.R_W_TB.transpose() * (b->p_W_point(p_OB_uarrsi) - T.p_W_m);
+      r->dp_TB_uarrsi_m = p_TB - p_TB_contact_;
+      r->tanker_p_W_m = T.p_W_m;
+      r->tanker_euler = euler_321_from_dcm(T.R_W_TB.transpose());
+    }
+  });
   ts.add_column("t_s", [w] { return w->time_s(); });
   for (int i = 0; i < 3; ++i) {
-    ts.add_column(std::string("p_W_") + kAxes[i] + "_m", [b, i] { return b->p_W()[i]; });
+    ts.add_column(std::string("p_W_") + kAxes[i] + "_m", [r, i] { return r->p_W_m[i]; });
   }
   for (int i = 0; i < 3; ++i) {
-    ts.add_column(std::string("v_W_") + kAxes[i] + "_mps", [b, i] { return b->v_W()[i]; });
+    ts.add_column(std::string("v_W_") + kAxes[i] + "_mps", [r, i] { return r->v_W_mps[i]; });
   }
-  ts.add_column("phi_rad", [b] { return b->euler().phi; });
-  ts.add_column("theta_rad", [b] { return b->euler().theta; });
-  ts.add_column("psi_rad", [b] { return b->euler().psi; });
+  ts.add_column("phi_rad", [r] { return r->euler.phi; });
+  ts.add_column("theta_rad", [r] { return r->euler.theta; });
+  ts.add_column("psi_rad", [r] { return r->euler.psi; });
   const char* rates[3] = {"p_radps", "q_radps", "r_radps"};
   for (int i = 0; i < 3; ++i) {
-    ts.add_column(rates[i], [b, i] { return b->w_OB()[i]; });
+    ts.add_column(rates[i], [r, i] { return r->w_OB_radps[i]; });
   }
   if (!ownship_) {
     return;
@@ -401,23 +417,18 @@ void Simulation::add_columns() {
   ts.add_column("elevator_rad", [o] { return o->controls().elevator_rad; });
   ts.add_column("aileron_rad", [o] { return o->controls().aileron_rad; });
   ts.add_column("stabiliser_rad", [o] { return o->controls().stabiliser_rad; });
-  if (tanker_path_) {
-    const Vec3 p_OB_uarrsi = o->params().p_OB_uarrsi_m;
+  if (with_tanker) {
     for (int i = 0; i < 3; ++i) {
-      ts.add_column(std::string("dp_TB_uarrsi_") + kAxes[i] + "_m", [this, b, p_OB_uarrsi, i] {
-        const TankerState T = tanker_now();
-        const Vec3 p_TB = T.R_W_TB.transpose() * (b->p_W_point(p_OB_uarrsi) - T.p_W_m);
-        return (p_TB - p_TB_contact_)[i];
-      });
+      ts.add_column(std::string("dp_TB_uarrsi_") + kAxes[i] + "_m",
+                    [r, i] { return r->dp_TB_uarrsi_m[i]; });
     }
     for (int i = 0; i < 3; ++i) {
       ts.add_column(std::string("tanker_p_W_") + kAxes[i] + "_m",
-                    [this, i] { return tanker_now().p_W_m[i]; });
+                    [r, i] { return r->tanker_p_W_m[i]; });
     }
-    auto tanker_euler = [this] { return euler_321_from_dcm(tanker_now().R_W_TB.transpose()); };
-    ts.add_column("tanker_phi_rad", [tanker_euler] { return tanker_euler().phi; });
-    ts.add_column("tanker_theta_rad", [tanker_euler] { return tanker_euler().theta; });
-    ts.add_column("tanker_psi_rad", [tanker_euler] { return tanker_euler().psi; });
+    ts.add_column("tanker_phi_rad", [r] { return r->tanker_euler.phi; });
+    ts.add_column("tanker_theta_rad", [r] { return r->tanker_euler.theta; });
+    ts.add_column("tanker_psi_rad", [r] { return r->tanker_euler.psi; });
   }
   if (wake_action_) {
     const WakeAction* wa = wake_action_.get();

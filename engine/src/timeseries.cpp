@@ -105,6 +105,9 @@ void TimeSeries::finish_stream() {
 }
 
 void TimeSeries::sample() {
+  if (before_sample_) {
+    before_sample_();
+  }
   const std::size_t n = names_.size();
   if (sink_) {
     for (std::size_t c = 0; c < n; ++c) {

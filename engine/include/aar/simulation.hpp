@@ -92,6 +92,15 @@ class Simulation {
   Vec3 p_TB_contact_ = Vec3::Zero();
   std::unique_ptr<MeshCompoundShape> ownship_shape_;  ///< the ownship's mesh hulls (or null)
   std::optional<std::string> ownship_mesh_file_;
+  // What several output columns read, worked out once per output row (TimeSeries'
+  // before-sample hook) with the very calls each column used to make.
+  struct RowValues {
+    Vec3 p_W_m = Vec3::Zero(), v_W_mps = Vec3::Zero(), w_OB_radps = Vec3::Zero();
+    Euler321 euler;
+    Vec3 dp_TB_uarrsi_m = Vec3::Zero(), tanker_p_W_m = Vec3::Zero();
+    Euler321 tanker_euler;
+  };
+  RowValues row_;
 };
 
 }  // namespace aar

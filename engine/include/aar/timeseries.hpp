@@ -33,6 +33,9 @@ class TimeSeries {
   void add_column(std::string name, std::function<double()> source);
   /// A text column (e.g. the latch state), sampled likewise.
   void add_text_column(std::string name, std::function<std::string()> source);
+  /// Called at the start of every sample(), before any column's source: lets several columns
+  /// share what they would each work out (one Euler-angle evaluation for three angle columns).
+  void set_before_sample(std::function<void()> hook) { before_sample_ = std::move(hook); }
   /// From now on, writes the CSV text (the header, then every row as it is sampled) to `sink`
   /// instead of keeping the rows in memory. Before the first sample; `sink` must outlive the
   /// series or the call to finish_stream(), which writes out what is still buffered.
@@ -73,6 +76,7 @@ class TimeSeries {
   std::vector<std::function<double()>> numeric_sources_;
   std::vector<std::function<std::string()>> text_sources_;
   std::vector<bool> is_text_;
+  std::function<void()> before_sample_;
   std::vector<std::vector<double>> numeric_;
   std::vector<std::vector<std::string>> text_;
   std::vector<ColumnStats> stats_;
