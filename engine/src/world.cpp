@@ -94,23 +94,13 @@ class LeanDynamicsWorld final : public btDiscreteDynamicsWorld {
     const btBroadphaseProxy* h = o->getBroadphaseHandle();
     return h != nullptr && h->m_collisionFilterMask == 0;
   }
-  // A body whose AABB and predicted transform no one reads. Bullet's AABB update also takes a
-  // body out of the simulation (DISABLE_SIMULATION) when its AABB overflows (a non-finite or
-  // absurd state); such states keep Bullet's path so that this still happens. The bounds leave a
-  // margin of orders of magnitude to Bullet's 1e6 m AABB limit for any aircraft-sized shape.
+  // A body whose AABB and predicted transform no one reads. Bullet's AABB update would also take
+  // a body out of the simulation (DISABLE_SIMULATION) when its AABB overflows (an absurd or
+  // non-finite state), but never one with DISABLE_DEACTIVATION (setActivationState keeps that
+  // state), which is what aar::RigidBody sets: any other body keeps Bullet's path.
   static bool skippable(const btCollisionObject* o) {
-    if (!never_pairs(o) || o->getActivationState() != DISABLE_DEACTIVATION) {
-      return false;
-    }
-    const btRigidBody* b = btRigidBody::upcast(o);
-    if (b == nullptr) {
-      return false;
-    }
-    const btVector3& p = b->getWorldTransform().getOrigin();
-    const btScalar v2 = b->getLinearVelocity().length2();
-    const btScalar w2 = b->getAngularVelocity().length2();
-    return std::isfinite(p.x()) && std::isfinite(p.y()) && std::isfinite(p.z()) && v2 < 1e8 &&
-           w2 < 1e6;
+    return never_pairs(o) && o->getActivationState() == DISABLE_DEACTIVATION &&
+           btRigidBody::upcast(o) != nullptr;
   }
 };
 

@@ -1,0 +1,163 @@
+// Tests of aar/world.hpp's Bullet world: it skips the collision work for bodies that cannot
+// collide, so a non-colliding body must move exactly as in Bullet's own btDiscreteDynamicsWorld,
+// colliding bodies must still collide, and an absurd or non-finite state must fare as in Bullet.
+#include "aar/world.hpp"
+
+#include <BulletCollision/CollisionShapes/btSphereShape.h>
+#include <btBulletDynamicsCommon.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <memory>
+
+#include "support/test_support.hpp"
+
+namespace aar {
+namespace {
+
+constexpr double kH = 1.0 / 240.0;
+
+RigidBodyState tumbling_start() {
+  RigidBodyState s;
+  s.p_W_m = Vec3(10.0, -5.0, -3000.0);
+  s.v_W_mps = Vec3(200.0, 3.0, -1.0);
+  s.R_W_OB = rotation_W_from_euler(0.3, 0.1, -0.2);
+  s.w_OB_radps = Vec3(0.5, -0.3, 0.8);
+  return s;
+}
+
+// The same body and loads on a stock btDiscreteDynamicsWorld, with the World's substep order
+// (clear forces, gravity, then the loads, all in the pre-tick).
+struct StockWorld {
+  btDefaultCollisionConfiguration config;
+  btCollisionDispatcher dispatcher{&config};
+  btDbvtBroadphase broadphase;
+  btSequentialImpulseConstraintSolver solver;
+  btDiscreteDynamicsWorld world{&dispatcher, &broadphase, &solver, &config};
+  RigidBody* body = nullptr;
+  static void pre_tick(btDynamicsWorld* w, double) {
+    auto* self = static_cast<StockWorld*>(w->getWorldUserInfo());
+    self->world.clearForces();
+    self->world.applyGravity();
+    self->body->apply_force_OB(Vec3(1.0e4, -2.0e3, 5.0e3), Vec3(3.0, 1.0, 0.5));
+  }
+  explicit StockWorld(RigidBody* b) : body(b) {
+    world.setGravity(btVector3(0, 0, 9.80665));
+    world.setInternalTickCallback(&StockWorld::pre_tick, this, true);
+    world.addRigidBody(&b->bullet(), btBroadphaseProxy::DefaultFilter, 0);
+  }
+  ~StockWorld() { world.removeRigidBody(&body->bullet()); }
+};
+
+struct OffsetForce final : Action {
+  RigidBody* body = nullptr;
+  void apply(const SubstepContext&) override {
+    body->apply_force_OB(Vec3(1.0e4, -2.0e3, 5.0e3), Vec3(3.0, 1.0, 0.5));
+  }
+  std::string_view name() const override { return "offset_force"; }
+};
+
+bool same_bits(const btVector3& a, const btVector3& b) {
+  return std::memcmp(a.m_floats, b.m_floats, 3 * sizeof(double)) == 0;
+}
+bool same_bits(const btTransform& a, const btTransform& b) {
+  bool same = same_bits(a.getOrigin(), b.getOrigin());
+  for (int i = 0; i < 3; ++i) {
+    same = same && same_bits(a.getBasis()[i], b.getBasis()[i]);
+  }
+  return same;
+}
+
+TEST(World, ANonCollidingBodyMovesExactlyAsInBulletsOwnWorld) {
+  const MassProperties mp = test::e7a_reference_mass();
+  // Bullet's implicit gyroscopic term: the stock world has no midpoint torque of ours.
+  auto ours =
+      std::make_unique<RigidBody>(mp, tumbling_start(), nullptr, GyroscopicTerm::kBulletImplicit);
+  RigidBody stock_body(mp, tumbling_start(), nullptr, GyroscopicTerm::kBulletImplicit);
+  WorldParams wp;
+  wp.fixed_dt_s = kH;
+  World world(wp);
+  RigidBody& b = world.add_body(std::move(ours));
+  OffsetForce f;
+  f.body = &b;
+  world.add_action(&f);
+  StockWorld stock(&stock_body);
+  for (int i = 0; i < 2400; ++i) {
+    world.step_substeps(1);
+    stock.world.stepSimulation(kH, 1, kH);
+  }
+  EXPECT_TRUE(same_bits(b.bullet().getWorldTransform(), stock_body.bullet().getWorldTransform()));
+  EXPECT_TRUE(same_bits(b.bullet().getInterpolationWorldTransform(),
+                        stock_body.bullet().getInterpolationWorldTransform()));
+  EXPECT_TRUE(same_bits(b.bullet().getLinearVelocity(), stock_body.bullet().getLinearVelocity()));
+  EXPECT_TRUE(same_bits(b.bullet().getAngularVelocity(), stock_body.bullet().getAngularVelocity()));
+  EXPECT_GT((b.p_W() - tumbling_start().p_W_m).norm(), 1000.0);  // it did move
+}
+
+TEST(World, CollidingBodiesStillCollideAndOthersPassThrough) {
+  // Two spheres (radius 0.5 m) flying at each other at 5 m/s from 3 m apart meet after 0.2 s;
+  // colliding, the left one never gets past the right one. A third, non-colliding, sphere on
+  // the same line passes through the right one.
+  const MassProperties mp = test::e7a_reference_mass();
+  auto at = [](double x, double vx) {
+    RigidBodyState s;
+    s.p_W_m = Vec3(x, 0.0, 0.0);
+    s.v_W_mps = Vec3(vx, 0.0, 0.0);
+    return s;
+  };
+  WorldParams wp;
+  wp.fixed_dt_s = kH;
+  wp.gravity_mps2 = 0.0;
+  World world(wp);
+  RigidBody& left = world.add_body(
+      std::make_unique<RigidBody>(mp, at(0.0, 5.0), std::make_unique<btSphereShape>(0.5)), true);
+  RigidBody& right = world.add_body(
+      std::make_unique<RigidBody>(mp, at(3.0, -5.0), std::make_unique<btSphereShape>(0.5)), true);
+  RigidBody& ghost = world.add_body(
+      std::make_unique<RigidBody>(mp, at(6.0, -10.0), std::make_unique<btSphereShape>(0.5)));
+  for (int i = 0; i < 240; ++i) {
+    world.step_substeps(1);
+  }
+  EXPECT_LT(left.p_W().x(), right.p_W().x() - 0.9);
+  EXPECT_LT(left.v_W().x(), 0.0);  // bounced back
+  EXPECT_LT(ghost.p_W().x(), right.p_W().x() - 5.0);
+  EXPECT_NEAR(ghost.v_W().x(), -10.0, 1e-9);
+}
+
+TEST(World, AnAbsurdStateFaresAsInBullet) {
+  // Bullet's AABB update takes a body whose AABB overflows (here: moving 4000 km in a substep)
+  // out of the simulation, unless the body has DISABLE_DEACTIVATION (as aar::RigidBody sets);
+  // the skipped collision work must not change either outcome, nor that of a NaN state.
+  const MassProperties mp = test::e7a_reference_mass();
+  for (const bool can_sleep : {true, false}) {
+    for (const double vx : {1.0e9, std::numeric_limits<double>::quiet_NaN()}) {
+      RigidBodyState s = tumbling_start();
+      s.v_W_mps.x() = vx;
+      WorldParams wp;
+      wp.fixed_dt_s = kH;
+      World world(wp);
+      RigidBody& b = world.add_body(std::make_unique<RigidBody>(mp, s));
+      RigidBody stock_body(mp, s);
+      StockWorld stock(&stock_body);
+      if (can_sleep) {
+        b.bullet().forceActivationState(ACTIVE_TAG);
+        stock_body.bullet().forceActivationState(ACTIVE_TAG);
+      }
+      for (int i = 0; i < 3; ++i) {
+        world.step_substeps(1);
+        stock.world.stepSimulation(kH, 1, kH);
+        EXPECT_EQ(b.bullet().getActivationState(), stock_body.bullet().getActivationState())
+            << "vx " << vx << " step " << i;
+      }
+      if (std::isfinite(vx)) {
+        EXPECT_EQ(b.bullet().getActivationState(),
+                  can_sleep ? DISABLE_SIMULATION : DISABLE_DEACTIVATION);
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace aar
