@@ -104,6 +104,20 @@ TEST(Frames, EulerFromDcmInvertsDcm321) {
   }
 }
 
+TEST(Frames, SingleEulerAnglesAreTheBitsOfTheFullConversion) {
+  for (double psi : {-3.0, -0.4, 0.0, 1.2, 3.1}) {
+    for (double theta : {-1.5, -0.2, 0.0, 0.7, 1.5707963267948966}) {
+      for (double phi : {-2.5, 0.0, 0.3, 3.0}) {
+        const Mat3 R = dcm_321(psi, theta, phi);
+        const Euler321 e = euler_321_from_dcm(R);
+        EXPECT_EQ(euler_321_psi(R), e.psi);
+        EXPECT_EQ(euler_321_theta(R), e.theta);
+        EXPECT_EQ(euler_321_phi(R), e.phi);
+      }
+    }
+  }
+}
+
 TEST(Frames, QuaternionRoundTripAndSkew) {
   for (const auto& a : random_angles(50)) {
     const Mat3 R_W_B = rotation_W_from_euler(a.psi, a.theta, a.phi);

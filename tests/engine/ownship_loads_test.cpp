@@ -237,5 +237,39 @@ TEST_F(OwnshipLoadsTest, TotalIsTheSumOfTheSwitchedOnParts) {
   EXPECT_EQ(ownship_loads(p, in, only_engines).M_OB_Nm, engine_loads(p, in).M_OB_Nm);
 }
 
+TEST_F(OwnshipLoadsTest, OverloadsGivenTheWorkedOutStateGiveTheSameBits) {
+  // Off trim, low (ground effect in play), with rates, wind, wake and control deflections.
+  OwnshipInputs in = at(v_alpha_beta(120.0, 0.08, 0.02), Vec3(0.02, -0.01, 0.03));
+  in.body.p_W_m = Vec3(0, 0, -12.0);
+  in.height_agl_m = 12.0;
+  fill_atmosphere(in.body.p_W_m, Vec3(3, -4, 0), &in.airflow);
+  in.airflow.v_OB_wake_mps = Vec3(0.5, -0.2, 1.5);
+  in.airflow.w_OB_wake_radps = Vec3(0.001, 0.002, -0.003);
+  in.controls.elevator_rad = 0.01;
+  in.controls.aileron_rad = -0.02;
+  in.controls.rudder_rad = 0.015;
+  in.controls.throttle = 0.6;
+  in.engines.spool = {0.55, 0.6};
+  in.alpha_dot_radps = 0.01;
+  const AeroState air = air_data(in.body, in.airflow);
+  AeroState s1, s2;
+  const Wrench a1 = aero_loads(p, in, &s1), a2 = aero_loads(p, in, air, &s2);
+  EXPECT_EQ(a1.F_OB_N, a2.F_OB_N);
+  EXPECT_EQ(a1.M_OB_Nm, a2.M_OB_Nm);
+  EXPECT_EQ(s1.CL, s2.CL);
+  EXPECT_EQ(s1.Cm, s2.Cm);
+  std::vector<double> t1, t2;
+  const Wrench e1 = engine_loads(p, in, &t1), e2 = engine_loads(p, in, air, &t2);
+  EXPECT_EQ(e1.F_OB_N, e2.F_OB_N);
+  EXPECT_EQ(e1.M_OB_Nm, e2.M_OB_Nm);
+  EXPECT_EQ(t1, t2);
+  GroundEffectState g1, g2;
+  const Wrench ge1 = ground_effect_loads(p, in, &g1), ge2 = ground_effect_loads(p, in, s1, &g2);
+  EXPECT_GT(ge1.F_OB_N.norm(), 0.0);  // really in play
+  EXPECT_EQ(ge1.F_OB_N, ge2.F_OB_N);
+  EXPECT_EQ(ge1.M_OB_Nm, ge2.M_OB_Nm);
+  EXPECT_EQ(g1.dCL, g2.dCL);
+}
+
 }  // namespace
 }  // namespace aar

@@ -191,6 +191,49 @@ TEST(Ownship, TheActionsApplyExactlyThePureTotalLoads) {
   EXPECT_NEAR((after.M_OB - L.M_OB_Nm).norm(), 0.0, 1e-5);
 }
 
+TEST(Ownship, WorkSharedBetweenTheActionsFollowsAnInputChangedInBetween) {
+  // The ground effect reuses the aero action's free-air CL only for identical inputs: an action
+  // between them that changes the airflow (or an aero switched off) must be seen. A reuse keyed
+  // on the substep alone would apply the stale lift here.
+  TrimSpec spec = test::default_condition();
+  spec.altitude_m = 10.0;
+  spec.cas_mps = 100.0;
+  for (const bool aero_on : {true, false}) {
+    test::SimOwnship sim(test::e7a(), spec);
+    struct Meddler final : Action {
+      Ownship* own = nullptr;
+      OwnshipInputs seen;
+      void apply(const SubstepContext&) override {
+        own->airflow().v_OB_wake_mps += Vec3(0.0, 0.0, 6.0);  // a downdraft: less alpha, less CL
+        seen = own->inputs();
+      }
+      std::string_view name() const override { return "meddler"; }
+    } meddler;
+    meddler.own = sim.own.get();
+    for (Action* a : sim.actions->in_order()) {
+      sim.world.remove_action(a);
+    }
+    sim.world.add_action(&sim.actions->controls);
+    sim.world.add_action(&sim.actions->atmosphere);
+    if (aero_on) {
+      sim.world.add_action(&sim.actions->aero);
+    }
+    sim.world.add_action(&sim.actions->engines);
+    sim.world.add_action(&meddler);
+    sim.world.add_action(&sim.actions->ground_effect);
+    sim.world.step_substeps(2);
+    GroundEffectState expected, unmeddled;
+    ground_effect_loads(sim.params, meddler.seen, &expected);
+    OwnshipInputs before = meddler.seen;
+    before.airflow.v_OB_wake_mps -= Vec3(0.0, 0.0, 6.0);
+    ground_effect_loads(sim.params, before, &unmeddled);
+    EXPECT_NE(expected.dCL, 0.0);
+    EXPECT_NE(expected.dCL, unmeddled.dCL);
+    EXPECT_EQ(sim.own->last_ground_effect().dCL, expected.dCL) << "aero on: " << aero_on;
+    EXPECT_EQ(sim.own->last_ground_effect().dCD, expected.dCD) << "aero on: " << aero_on;
+  }
+}
+
 TEST(Ownship, GroundEffectIsInertAtAltitude) {
   test::SimOwnship on(test::e7a(), test::default_condition());
   on.world.step_substeps(240);

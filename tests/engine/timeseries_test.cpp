@@ -125,6 +125,23 @@ TEST(TimeSeries, AllNanColumnHasNoFiniteValue) {
   EXPECT_TRUE(std::isnan(ts.stats(0).max));
 }
 
+TEST(TimeSeries, TheBeforeSampleHookRunsOnceBeforeEveryRowsColumns) {
+  TimeSeries ts;
+  int calls = 0;
+  double shared = 0.0;
+  ts.set_before_sample([&] {
+    ++calls;
+    shared = 10.0 * calls;
+  });
+  ts.add_column("a", [&] { return shared; });
+  ts.add_column("b", [&] { return shared + 1.0; });
+  ts.sample();
+  ts.sample();
+  EXPECT_EQ(calls, 2);
+  EXPECT_EQ(ts.values(0), (std::vector<double>{10.0, 20.0}));
+  EXPECT_EQ(ts.values(1), (std::vector<double>{11.0, 21.0}));
+}
+
 TEST(TimeSeries, StreamingStartsBeforeTheFirstSample) {
   TimeSeries ts;
   ts.add_column("x", [] { return 1.0; });
