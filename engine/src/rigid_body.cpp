@@ -46,7 +46,9 @@ RigidBody::RigidBody(const MassProperties& mp, const RigidBodyState& initial,
 RigidBody::~RigidBody() = default;
 
 RigidBodyState RigidBody::state() const {
-  return {p_W(), v_W(), R_W_OB(), w_OB()};
+  // w_OB() with the attitude looked up once (the same product, so the same bits).
+  const Mat3 R = R_W_OB();
+  return {p_W(), v_W(), R, R.transpose() * to_eigen(body_->getAngularVelocity())};
 }
 
 Vec3 RigidBody::p_W() const {
