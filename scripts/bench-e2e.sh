@@ -16,14 +16,17 @@ if [ "${1:-}" = "--both" ]; then
   models=(analytical constraint)
   shift
 fi
-scripts/build.sh release >/dev/null
+# BOOMSIM=/path/to/boomsim measures that binary instead (an older build, for a before/after on
+# the same machine and load); otherwise the Release build here, built first.
+bin=${BOOMSIM:-./build/boomsim}
+[ -n "${BOOMSIM:-}" ] || scripts/build.sh release >/dev/null
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 for m in "${models[@]}"; do
   boom=()
   [ -n "$m" ] && boom=(--boom "$m")
   for i in $(seq 1 "$n"); do
-    ./build/boomsim run "$scenario" --quiet --timing --out "$tmp/${m:-default}/run$i" "${boom[@]}" "$@"
+    "$bin" run "$scenario" --quiet --timing --out "$tmp/${m:-default}/run$i" "${boom[@]}" "$@"
   done
 done
 python3 - "$tmp" "$n" "${models[@]}" <<'PY'
