@@ -42,7 +42,7 @@ Ownship::Key Ownship::key_of(const OwnshipInputs& in) {
 }
 
 const OwnshipInputs& Ownship::refresh_inputs() {
-  in_.body = body_->state();
+  in_.body = body_->state_ref();
   in_.controls = controls_;
   in_.engines.spool = engines_.spool;  // same size: no allocation
   in_.airflow = airflow_;
@@ -80,7 +80,7 @@ OwnshipInputs Ownship::inputs() const {
 void Ownship::update_controls(const SubstepContext& ctx) {
   OwnshipControls c = base_controls;
   if (pilot) {
-    c = pilot->command(ctx.t_s, ctx.dt_s, body_->state());
+    c = pilot->command(ctx.t_s, ctx.dt_s, body_->state_ref());
   }
   set_controls(schedule.apply(ctx.t_s, c));
 }
@@ -104,8 +104,7 @@ void Ownship::apply_aero(const SubstepContext& ctx) {
   free_air_ = last_air_;
   free_air_key_ = in_key_;
   free_air_valid_ = true;
-  body_->apply_force_OB(w.F_OB_N);
-  body_->apply_moment_OB(w.M_OB_Nm);
+  body_->apply_wrench_OB(w.F_OB_N, w.M_OB_Nm);
   if (last_air_.in_range != in_range_) {
     in_range_ = last_air_.in_range;
     if (events_) {
@@ -125,8 +124,7 @@ void Ownship::apply_aero(const SubstepContext& ctx) {
 void Ownship::apply_engines(const SubstepContext& ctx) {
   refresh_inputs();
   const Wrench w = engine_loads(p_, in_, air_now(), &last_thrust_);
-  body_->apply_force_OB(w.F_OB_N);
-  body_->apply_moment_OB(w.M_OB_Nm);
+  body_->apply_wrench_OB(w.F_OB_N, w.M_OB_Nm);
   // The spool state for the next substep (exact first-order lag over dt).
   advance_spool(p_.engine, controls_.throttle, ctx.dt_s, &engines_);
 }
@@ -141,8 +139,7 @@ void Ownship::apply_ground_effect() {
     free_air_valid_ = true;
   }
   const Wrench w = ground_effect_loads(p_, in_, free_air_, &last_ge_);
-  body_->apply_force_OB(w.F_OB_N);
-  body_->apply_moment_OB(w.M_OB_Nm);
+  body_->apply_wrench_OB(w.F_OB_N, w.M_OB_Nm);
 }
 
 void OwnshipAction::apply(const SubstepContext& ctx) {

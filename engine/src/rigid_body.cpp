@@ -45,10 +45,33 @@ RigidBody::RigidBody(const MassProperties& mp, const RigidBodyState& initial,
 
 RigidBody::~RigidBody() = default;
 
-RigidBodyState RigidBody::state() const {
-  // w_OB() with the attitude looked up once (the same product, so the same bits).
-  const Mat3 R = R_W_OB();
-  return {p_W(), v_W(), R, R.transpose() * to_eigen(body_->getAngularVelocity())};
+const RigidBodyState& RigidBody::state_ref() const {
+  const btTransform& tr = body_->getCenterOfMassTransform();
+  const btMatrix3x3& basis = tr.getBasis();
+  const btVector3* const rows[6] = {&basis[0],
+                                    &basis[1],
+                                    &basis[2],
+                                    &tr.getOrigin(),
+                                    &body_->getLinearVelocity(),
+                                    &body_->getAngularVelocity()};
+  bool same = state_valid_;
+  for (int i = 0; i < 6 && same; ++i) {
+    for (int j = 0; j < 3 && same; ++j) {
+      same = bits_of((*rows[i])[j]) == state_key_[3 * i + j];
+    }
+  }
+  if (!same) {
+    // w_OB() with the attitude looked up once (the same product, so the same bits).
+    const Mat3 R = R_W_OB();
+    state_cached_ = {p_W(), v_W(), R, R.transpose() * to_eigen(body_->getAngularVelocity())};
+    for (int i = 0; i < 6; ++i) {
+      for (int j = 0; j < 3; ++j) {
+        state_key_[3 * i + j] = bits_of((*rows[i])[j]);
+      }
+    }
+    state_valid_ = true;
+  }
+  return state_cached_;
 }
 
 Vec3 RigidBody::p_W() const {
@@ -133,6 +156,12 @@ void RigidBody::apply_force_W(const Vec3& F_W) {
 }
 void RigidBody::apply_moment_OB(const Vec3& M_OB) {
   body_->applyTorque(to_bt(R_W_OB() * M_OB));
+}
+
+void RigidBody::apply_wrench_OB(const Vec3& F_OB, const Vec3& M_OB) {
+  const Mat3 R = R_W_OB();
+  body_->applyCentralForce(to_bt(R * F_OB));
+  body_->applyTorque(to_bt(R * M_OB));
 }
 
 void RigidBody::apply_gyroscopic_midpoint(double h_s) {

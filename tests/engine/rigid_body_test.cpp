@@ -7,6 +7,8 @@
 #include "support/test_support.hpp"
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 
 #include "aar/constant_load.hpp"
 #include "aar/world.hpp"
@@ -16,6 +18,12 @@ namespace {
 
 constexpr double kG = 9.80665;
 constexpr double kH = 1.0 / 240.0;
+
+std::uint64_t bits_of(double d) {
+  std::uint64_t u;
+  std::memcpy(&u, &d, sizeof u);
+  return u;
+}
 
 TEST(MassProperties, PrincipalAxesReproduceTheTensor) {
   const MassProperties mp = test::e7a_reference_mass();
@@ -268,6 +276,68 @@ TEST(RigidBody, StateRoundTripsThroughPrincipalAxes) {
   EXPECT_NEAR(b.euler().theta, 0.05, 1e-14);
   EXPECT_NEAR(b.euler().phi, -0.1, 1e-14);
   EXPECT_LT((b.v_OB() - s.R_W_OB.transpose() * s.v_W_mps).norm(), 1e-12);
+}
+
+// state() is reused while the Bullet state it is a function of is unchanged bit for bit: a write
+// to any one of its 18 words (and the sign of a zero) must be seen, whoever writes it.
+TEST(RigidBody, StateReadOutSeesEveryWriteToTheBulletBody) {
+  World world({kH, kG});
+  RigidBodyState s;
+  s.p_W_m = Vec3(1, 2, -3);
+  s.v_W_mps = Vec3(200, 0.0, -1);
+  s.R_W_OB = rotation_W_from_euler(0.3, 0.05, -0.1);
+  s.w_OB_radps = Vec3(0.01, -0.02, 0.03);
+  RigidBody& b = world.add_body(std::make_unique<RigidBody>(test::e7a_reference_mass(), s));
+  btRigidBody& bt = b.bullet();
+  auto expect_fresh = [&b](const char* what) {
+    SCOPED_TRACE(what);
+    const RigidBodyState& r = b.state_ref();
+    for (int i = 0; i < 3; ++i) {
+      EXPECT_EQ(bits_of(r.p_W_m[i]), bits_of(b.p_W()[i]));
+      EXPECT_EQ(bits_of(r.v_W_mps[i]), bits_of(b.v_W()[i]));
+      EXPECT_EQ(bits_of(r.w_OB_radps[i]), bits_of(b.w_OB()[i]));
+      for (int j = 0; j < 3; ++j) {
+        EXPECT_EQ(bits_of(r.R_W_OB(i, j)), bits_of(b.R_W_OB()(i, j)));
+      }
+    }
+  };
+  expect_fresh("initial");
+  bt.setLinearVelocity(btVector3(200, -0.0, -1));  // only the sign of a zero
+  EXPECT_TRUE(std::signbit(b.state().v_W_mps.y()));
+  expect_fresh("linear velocity");
+  bt.setAngularVelocity(bt.getAngularVelocity() + btVector3(0, 0, 1e-9));
+  expect_fresh("angular velocity");
+  bt.getWorldTransform().getOrigin().setY(2.5);
+  EXPECT_EQ(b.state().p_W_m.y(), 2.5);
+  expect_fresh("origin");
+  btTransform tr = bt.getCenterOfMassTransform();
+  tr.getBasis() = tr.getBasis() * btMatrix3x3(btQuaternion(btVector3(0, 0, 1), 1e-3));
+  bt.setCenterOfMassTransform(tr);
+  expect_fresh("basis");
+  RigidBodyState s2 = s;
+  s2.w_OB_radps.x() = 0.5;
+  b.set_state(s2);
+  EXPECT_NEAR(b.state().w_OB_radps.x(), 0.5, 1e-15);
+  expect_fresh("set_state");
+  world.step(kH);  // Bullet's integration writes the state
+  expect_fresh("after a step");
+}
+
+// apply_wrench_OB(F, M) is apply_force_OB(F) then apply_moment_OB(M), to the bit.
+TEST(RigidBody, WrenchIsTheForceThenTheMoment) {
+  World world({kH, kG});
+  RigidBodyState s;
+  s.R_W_OB = rotation_W_from_euler(0.7, 0.2, -0.4);
+  RigidBody& a = world.add_body(std::make_unique<RigidBody>(test::e7a_reference_mass(), s));
+  RigidBody& b = world.add_body(std::make_unique<RigidBody>(test::e7a_reference_mass(), s));
+  const Vec3 F(1234.5, -0.3, 77.0), M(-5.0e4, 3.3e3, 1.0 / 3.0);
+  a.apply_force_OB(F);
+  a.apply_moment_OB(M);
+  b.apply_wrench_OB(F, M);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_EQ(bits_of(a.F_W_total()[i]), bits_of(b.F_W_total()[i]));
+    EXPECT_EQ(bits_of(a.M_OB_total()[i]), bits_of(b.M_OB_total()[i]));
+  }
 }
 
 }  // namespace

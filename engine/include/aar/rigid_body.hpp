@@ -57,7 +57,10 @@ class RigidBody {
   double mass_kg() const { return mp_.mass_kg; }
 
   // --- state read-out -----------------------------------------------------------------------
-  RigidBodyState state() const;
+  RigidBodyState state() const { return state_ref(); }
+  /// The same as state(), without the copy: valid until the body's next state change or the
+  /// next read-out (whichever comes first).
+  const RigidBodyState& state_ref() const;
   Vec3 p_W() const;        ///< CG position [m], W
   Vec3 v_W() const;        ///< CG velocity [m/s], W
   Mat3 R_W_OB() const;     ///< attitude
@@ -91,6 +94,8 @@ class RigidBody {
   void apply_force_W(const Vec3& F_W);
   /// A moment about the CG [N m, OB].
   void apply_moment_OB(const Vec3& M_OB);
+  /// apply_force_OB(F_OB) then apply_moment_OB(M_OB), the attitude looked up once (same bits).
+  void apply_wrench_OB(const Vec3& F_OB, const Vec3& M_OB);
 
   GyroscopicTerm gyroscopic_term() const { return gyro_; }
   /// Applies the midpoint gyroscopic torque for a substep of length h_s given the loads accumulated
@@ -115,6 +120,12 @@ class RigidBody {
   mutable std::uint64_t R_W_P_key_[9] = {};
   mutable Mat3 R_W_OB_cached_ = Mat3::Zero();
   mutable bool R_W_OB_valid_ = false;
+  // state() is read some six times per substep (three ownship actions, the pilot, the wake, the
+  // boom) and changes only when the body does: likewise the last result with the bits of the
+  // Bullet state it is a function of (basis 9, origin 3, linear 3 and angular velocity 3).
+  mutable std::uint64_t state_key_[18] = {};
+  mutable RigidBodyState state_cached_;
+  mutable bool state_valid_ = false;
 };
 
 }  // namespace aar
