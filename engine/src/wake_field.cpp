@@ -59,35 +59,44 @@ double WakeField::change_bound_mps(const Vec3& a, const Vec3& b) const noexcept 
   return max_gradient_.dot(d) + max_component_ * d.norm() / fade_m_;
 }
 
-void WakeField::locate(const std::vector<double>& ax, int a, double c, std::size_t* i,
-                       double* f) const noexcept {
-  const std::size_t last_cell = ax.size() - 2;
+namespace {
+// The body of WakeField::locate, inlined into interpolate_TB (three calls per look-up, six
+// look-ups per substep): the same operations, so the same index and fraction.
+inline void locate_on(const double* ax, std::size_t n, bool uniform, double inv_step, double c,
+                      std::size_t* i, double* f) noexcept {
+  const std::size_t last_cell = n - 2;
   std::size_t k;
   if (!std::isfinite(c)) {
     k = 0;  // callers propagate a non-finite position as NaN; this only keeps the index valid
-  } else if (uniform_[a]) {
-    const double s = (c - ax.front()) * inv_step_[a];
+  } else if (uniform) {
+    const double s = (c - ax[0]) * inv_step;
     k = s <= 0.0 ? 0 : std::min(static_cast<std::size_t>(s), last_cell);
     // A uniform axis is exact only to rounding: step back or forward if c fell across a node.
     if (k > 0 && c < ax[k]) --k;
     if (k < last_cell && c >= ax[k + 1]) ++k;
   } else {
-    const auto it = std::upper_bound(ax.begin(), ax.end(), c);
-    const std::size_t u = static_cast<std::size_t>(it - ax.begin());
+    const double* it = std::upper_bound(ax, ax + n, c);
+    const std::size_t u = static_cast<std::size_t>(it - ax);
     k = u == 0 ? 0 : std::min(u - 1, last_cell);
   }
   *i = k;
   *f = std::clamp((c - ax[k]) / (ax[k + 1] - ax[k]), 0.0, 1.0);
 }
+}  // namespace
+
+void WakeField::locate(const std::vector<double>& ax, int a, double c, std::size_t* i,
+                       double* f) const noexcept {
+  locate_on(ax.data(), ax.size(), uniform_[a], inv_step_[a], c, i, f);
+}
 
 Vec3 WakeField::interpolate_TB(const Vec3& p_TB) const noexcept {
   std::size_t ix, iy, iz;
   double fx, fy, fz;
-  locate(table_.x_m, 0, p_TB.x(), &ix, &fx);
-  locate(table_.y_m, 1, p_TB.y(), &iy, &fy);
-  locate(table_.z_m, 2, p_TB.z(), &iz, &fz);
-  const std::size_t nz = table_.z_m.size();
-  const std::size_t ny_nz = table_.y_m.size() * nz;
+  const std::size_t nx = table_.x_m.size(), ny = table_.y_m.size(), nz = table_.z_m.size();
+  locate_on(table_.x_m.data(), nx, uniform_[0], inv_step_[0], p_TB.x(), &ix, &fx);
+  locate_on(table_.y_m.data(), ny, uniform_[1], inv_step_[1], p_TB.y(), &iy, &fy);
+  locate_on(table_.z_m.data(), nz, uniform_[2], inv_step_[2], p_TB.z(), &iz, &fz);
+  const std::size_t ny_nz = ny * nz;
   const Vec3* v = table_.v_TB_mps.data() + table_.index(ix, iy, iz);
   // Corners: offsets along x (ny*nz), y (nz), z (1).
   const Vec3 c00 = v[0] * (1 - fz) + v[1] * fz;
