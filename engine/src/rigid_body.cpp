@@ -172,15 +172,17 @@ void RigidBody::apply_gyroscopic_midpoint(double h_s) {
   // wm = (w0 + w1) / 2, solved by fixed-point iteration (contraction ~ h |w| cond(J), about 1e-2
   // for an aircraft at 240 Hz, so four iterations reach rounding). Bullet then integrates
   // w1 = w0 + h J^-1 (M + T) with T = -wm x J wm, which is exactly the midpoint step.
-  const Vec3 w0 = w_OB();
-  const Vec3 M = M_OB_total();
+  // w_OB(), M_OB_total() and apply_moment_OB() with the attitude looked up once (same bits).
+  const Mat3 R = R_W_OB();
+  const Vec3 w0 = R.transpose() * to_eigen(body_->getAngularVelocity());
+  const Vec3 M = R.transpose() * to_eigen(body_->getTotalTorque());
   Vec3 w1 = w0;
   for (int i = 0; i < 4; ++i) {
     const Vec3 wm = 0.5 * (w0 + w1);
     w1 = w0 + h_s * (J_OB_inv_ * (M - wm.cross(J_OB_ * wm)));
   }
   const Vec3 wm = 0.5 * (w0 + w1);
-  apply_moment_OB(-wm.cross(J_OB_ * wm));
+  body_->applyTorque(to_bt(R * Vec3(-wm.cross(J_OB_ * wm))));
 }
 
 }  // namespace aar
