@@ -17,11 +17,13 @@ Ownship::Ownship(const AircraftParams& params, RigidBody* body, EventLog* events
   in_.engines = engines_;
 }
 
-Ownship::Key Ownship::key_of(const OwnshipInputs& in) {
-  Key k{};
+namespace {
+// Writes every one of the key's 37 words (no zeroing needed): the bits of the body state, the
+// airflow, the controls and alpha-dot, in the order Ownship::Key documents.
+void write_key(const OwnshipInputs& in, std::uint64_t* k) {
   std::size_t n = 0;
-  auto put = [&k, &n](const double* d, std::size_t count) {
-    std::memcpy(&k[n], d, count * sizeof(double));
+  auto put = [k, &n](const double* d, std::size_t count) {
+    std::memcpy(k + n, d, count * sizeof(double));
     n += count;
   };
   put(in.body.p_W_m.data(), 3);
@@ -38,6 +40,13 @@ Ownship::Key Ownship::key_of(const OwnshipInputs& in) {
   const double u[6] = {c.elevator_rad,   c.aileron_rad, c.rudder_rad,
                        c.stabiliser_rad, c.throttle,    in.alpha_dot_radps};
   put(u, 6);
+}
+}  // namespace
+
+Ownship::Key Ownship::key_of(const OwnshipInputs& in) {
+  Key k;
+  static_assert(kAeroKeyWords == 37, "write_key writes 37 words");
+  write_key(in, k.data());
   return k;
 }
 
@@ -48,7 +57,7 @@ const OwnshipInputs& Ownship::refresh_inputs() {
   in_.airflow = airflow_;
   in_.alpha_dot_radps = alpha_dot_;
   in_.height_agl_m = -in_.body.p_W_m.z() - ground_altitude_m;
-  in_key_ = key_of(in_);
+  write_key(in_, in_key_.data());  // key_of(in_), in place
   return in_;
 }
 
