@@ -11,6 +11,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "aar/bullet_conversions.hpp"
 #include "aar/mlcp_solver.hpp"
@@ -64,7 +65,13 @@ class LeanDynamicsWorld final : public btDiscreteDynamicsWorld {
     for (int i = 0; i < m_nonStaticRigidBodies.size(); ++i) {
       btRigidBody* body = m_nonStaticRigidBodies[i];
       if (!body->isStaticOrKinematicObject()) {
-        body->applyDamping(dt);
+        // Bullet's damping multiplies the velocities by pow(1 - d, dt) (two pow calls, 0.2 k
+        // instructions a substep), which is exactly 1 for d = 0; its extra "additional damping"
+        // has no getter, so only a body built by aar::RigidBody (which never sets it) skips.
+        if (!(body->getLinearDamping() == 0.0 && body->getAngularDamping() == 0.0 &&
+              built_undamped(body))) {
+          body->applyDamping(dt);
+        }
         if (filtered || !skippable(body)) {
           body->predictIntegratedTransform(dt, body->getInterpolationWorldTransform());
         }
@@ -72,6 +79,11 @@ class LeanDynamicsWorld final : public btDiscreteDynamicsWorld {
     }
   }
 
+  // A body of an aar::RigidBody (its construction info leaves m_additionalDamping false).
+ public:
+  void mark_built_undamped(const btRigidBody* b) { built_undamped_.push_back(b); }
+
+ protected:
   void createPredictiveContacts(btScalar dt) override {
     // Bullet predicts every body's motion here and uses it only for a body with a CCD motion
     // threshold (0 by default): the others only get their hit fraction reset.
@@ -87,6 +99,11 @@ class LeanDynamicsWorld final : public btDiscreteDynamicsWorld {
   }
 
  private:
+  bool built_undamped(const btRigidBody* b) const {
+    return std::find(built_undamped_.begin(), built_undamped_.end(), b) != built_undamped_.end();
+  }
+  std::vector<const btRigidBody*> built_undamped_;
+
   bool has_filter_callback() {
     return getBroadphase()->getOverlappingPairCache()->getOverlapFilterCallback() != nullptr;
   }
@@ -168,6 +185,9 @@ RigidBody& World::add_body(std::unique_ptr<RigidBody> body, bool collides) {
     world_->addRigidBody(&body->bullet(), btBroadphaseProxy::DefaultFilter, 0);
   }
   // addRigidBody overwrites the body's gravity with the world's: that is what we want here.
+  if (auto* lean = dynamic_cast<LeanDynamicsWorld*>(world_.get())) {
+    lean->mark_built_undamped(&body->bullet());
+  }
   bodies_.push_back(std::move(body));
   return *bodies_.back();
 }

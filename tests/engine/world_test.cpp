@@ -96,6 +96,32 @@ TEST(World, ANonCollidingBodyMovesExactlyAsInBulletsOwnWorld) {
   EXPECT_GT((b.p_W() - tumbling_start().p_W_m).norm(), 1000.0);  // it did move
 }
 
+// The World skips Bullet's damping (a multiplication by pow(1, dt) = 1) for its undamped bodies:
+// a body given damping must still be damped exactly as Bullet does it.
+TEST(World, ADampedBodyIsDampedExactlyAsInBulletsOwnWorld) {
+  const MassProperties mp = test::e7a_reference_mass();
+  auto ours =
+      std::make_unique<RigidBody>(mp, tumbling_start(), nullptr, GyroscopicTerm::kBulletImplicit);
+  RigidBody stock_body(mp, tumbling_start(), nullptr, GyroscopicTerm::kBulletImplicit);
+  WorldParams wp;
+  wp.fixed_dt_s = kH;
+  World world(wp);
+  RigidBody& b = world.add_body(std::move(ours));
+  b.bullet().setDamping(0.05, 0.1);
+  stock_body.bullet().setDamping(0.05, 0.1);
+  StockWorld stock(&stock_body);
+  OffsetForce f;
+  f.body = &b;
+  world.add_action(&f);
+  for (int i = 0; i < 240; ++i) {
+    world.step_substeps(1);
+    stock.world.stepSimulation(kH, 1, kH);
+  }
+  EXPECT_TRUE(same_bits(b.bullet().getLinearVelocity(), stock_body.bullet().getLinearVelocity()));
+  EXPECT_TRUE(same_bits(b.bullet().getAngularVelocity(), stock_body.bullet().getAngularVelocity()));
+  EXPECT_TRUE(same_bits(b.bullet().getWorldTransform(), stock_body.bullet().getWorldTransform()));
+}
+
 TEST(World, CollidingBodiesStillCollideAndOthersPassThrough) {
   // Two spheres (radius 0.5 m) flying at each other at 5 m/s from 3 m apart meet after 0.2 s;
   // colliding, the left one never gets past the right one. A third, non-colliding, sphere on
