@@ -82,8 +82,7 @@ void AnalyticalBoomAction::apply(const aar::SubstepContext& ctx) {
   if (last_.phase == LatchPhase::kLatched && loads_model_ && apply_loads_) {
     // Through the CG plus the model's moment: apply_force_OB(F, r) would add r x F itself and turn
     // moment_model: paper back into exact.
-    ownship_->apply_force_OB(last_.F_OB_applied_N);
-    ownship_->apply_moment_OB(last_.M_OB_applied_Nm);
+    ownship_->apply_wrench_OB(last_.F_OB_applied_N, last_.M_OB_applied_Nm);
   }
 }
 
