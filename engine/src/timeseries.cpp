@@ -5,6 +5,7 @@
 #include <cstring>
 #include <limits>
 #include <stdexcept>
+#include <string_view>
 
 #include "aar/output_file.hpp"
 #include "aar/shortest_double.hpp"
@@ -15,25 +16,28 @@ namespace {
 // Rows are handed to the sink in chunks of about this many bytes.
 constexpr std::size_t kStreamChunkBytes = 256 * 1024;
 
-// format_double into buf (at least kShortestDoubleMaxChars bytes); returns the length.
-std::size_t format_double_to(char* buf, double v) {
-  if (std::isnan(v)) {
-    std::memcpy(buf, "nan", 3);
-    return 3;
-  }
-  if (std::isinf(v)) {
-    if (v > 0) {
-      std::memcpy(buf, "inf", 3);
-      return 3;
+// format_double at p (room for kShortestDoubleMaxChars bytes, all of which may be written);
+// returns one past the end. Zero, infinities and NaN share one test.
+char* format_double_at(char* p, double v, std::uint64_t bits) {
+  const std::uint64_t magnitude2 = bits << 1;  // the sign shifted out
+  constexpr std::uint64_t kInf2 = std::uint64_t{0x7ff} << 53;
+  if (magnitude2 - 1 >= kInf2 - 1) {  // zero (wraps to the top), infinity or NaN
+    if (magnitude2 == 0) {
+      *p = '0';  // also folds -0 into 0, so that signs of zero never change the bytes
+      return p + 1;
     }
-    std::memcpy(buf, "-inf", 4);
-    return 4;
+    if (magnitude2 != kInf2) {
+      std::memcpy(p, "nan", 3);
+      return p + 3;
+    }
+    if (v > 0) {
+      std::memcpy(p, "inf", 3);
+      return p + 3;
+    }
+    std::memcpy(p, "-inf", 4);
+    return p + 4;
   }
-  if (v == 0.0) {
-    buf[0] = '0';  // also folds -0 into 0, so that signs of zero never change the bytes
-    return 1;
-  }
-  return static_cast<std::size_t>(to_chars_shortest(buf, v) - buf);
+  return to_chars_shortest(p, v);
 }
 
 void update(TimeSeries::ColumnStats& s, double v) {
@@ -56,7 +60,9 @@ void update(TimeSeries::ColumnStats& s, double v) {
 
 std::string format_double(double v) {
   char buf[kShortestDoubleMaxChars];
-  return std::string(buf, format_double_to(buf, v));
+  std::uint64_t bits;
+  std::memcpy(&bits, &v, sizeof bits);
+  return std::string(buf, format_double_at(buf, v, bits));
 }
 
 void TimeSeries::add_name(std::string name) {
@@ -66,22 +72,19 @@ void TimeSeries::add_name(std::string name) {
   names_.push_back(std::move(name));
   numeric_.emplace_back();
   text_.emplace_back();
-  stats_.emplace_back();
-  last_text_.emplace_back();
+  columns_.emplace_back();
 }
 
 void TimeSeries::add_column(std::string name, std::function<double()> source) {
   add_name(std::move(name));
-  numeric_sources_.push_back(std::move(source));
-  text_sources_.emplace_back();
-  is_text_.push_back(false);
+  columns_.back().numeric = std::move(source);
+  ++numeric_columns_;
 }
 
 void TimeSeries::add_text_column(std::string name, std::function<std::string()> source) {
   add_name(std::move(name));
-  numeric_sources_.emplace_back();
-  text_sources_.push_back(std::move(source));
-  is_text_.push_back(true);
+  columns_.back().text = std::move(source);
+  columns_.back().is_text = true;
 }
 
 void TimeSeries::stream_to(OutputFile* sink) {
@@ -89,51 +92,96 @@ void TimeSeries::stream_to(OutputFile* sink) {
     throw std::logic_error("TimeSeries: stream_to must come before the first sample");
   }
   sink_ = sink;
-  pending_.clear();
+  stream_used_ = 0;
   if (sink_) {
-    pending_.reserve(kStreamChunkBytes + 4096);
-    append_header(pending_);
+    std::string header;
+    append_header(header);
+    std::memcpy(stream_room(header.size()), header.data(), header.size());
+    stream_used_ += header.size();
   }
 }
 
-void TimeSeries::finish_stream() {
-  if (sink_ && !pending_.empty()) {
-    sink_->write(pending_);
-    pending_.clear();
+void TimeSeries::flush_stream() {
+  if (stream_used_ != 0) {
+    sink_->write(std::string_view(stream_buf_.get(), stream_used_));
+    stream_used_ = 0;
   }
+}
+
+char* TimeSeries::stream_room(std::size_t bytes) {
+  if (stream_capacity_ - stream_used_ < bytes) {
+    flush_stream();
+    if (stream_capacity_ < bytes) {
+      stream_capacity_ = std::max(bytes, kStreamChunkBytes + 64 * 1024);
+      stream_buf_.reset(new char[stream_capacity_]);
+    }
+  }
+  return stream_buf_.get() + stream_used_;
+}
+
+void TimeSeries::finish_stream() {
+  if (sink_) {
+    flush_stream();
+  }
+}
+
+char* TimeSeries::write_number(char* p, double v, LastText* last) {
+  static_assert(sizeof(last->text) >= kShortestDoubleMaxChars, "room for any number");
+  std::uint64_t bits;
+  std::memcpy(&bits, &v, sizeof bits);
+  if (last->bits == bits && last->valid) {
+    std::memcpy(p, last->text, kShortestDoubleMaxChars);  // fixed size: no length-driven copy
+    return p + last->size;
+  }
+  char* const end = format_double_at(p, v, bits);
+  std::memcpy(last->text, p, kShortestDoubleMaxChars);
+  last->size = static_cast<unsigned char>(end - p);
+  last->bits = bits;
+  last->valid = true;
+  return end;
 }
 
 void TimeSeries::sample() {
   if (before_sample_) {
     before_sample_();
   }
-  const std::size_t n = names_.size();
+  const std::size_t n = columns_.size();
   if (sink_) {
+    // Room for every number and its separator; a text column asks for its own.
+    const std::size_t row_bytes = numeric_columns_ * (kShortestDoubleMaxChars + 1) + 1;
+    char* p = stream_room(row_bytes);
     for (std::size_t c = 0; c < n; ++c) {
-      if (c) {
-        pending_ += ',';
-      }
-      if (is_text_[c]) {
-        pending_ += text_sources_[c]();
+      Column& col = columns_[c];
+      if (col.is_text) {
+        const std::string s = col.text();
+        stream_used_ = static_cast<std::size_t>(p - stream_buf_.get());
+        p = stream_room(s.size() + 1 + row_bytes);
+        std::memcpy(p, s.data(), s.size());
+        p += s.size();
       } else {
-        const double v = numeric_sources_[c]();
-        update(stats_[c], v);
-        append_number(pending_, v, &last_text_[c]);
+        const double v = col.numeric();
+        update(col.stats, v);
+        p = write_number(p, v, &col.last);
       }
+      *p++ = ',';
     }
-    pending_ += '\n';
-    if (pending_.size() >= kStreamChunkBytes) {
-      sink_->write(pending_);
-      pending_.clear();
+    if (n == 0) {
+      ++p;
+    }
+    p[-1] = '\n';  // the last separator becomes the end of the line
+    stream_used_ = static_cast<std::size_t>(p - stream_buf_.get());
+    if (stream_used_ >= kStreamChunkBytes) {
+      flush_stream();
     }
   } else {
     for (std::size_t c = 0; c < n; ++c) {
-      if (is_text_[c]) {
-        text_[c].push_back(text_sources_[c]());
+      Column& col = columns_[c];
+      if (col.is_text) {
+        text_[c].push_back(col.text());
         numeric_[c].push_back(std::numeric_limits<double>::quiet_NaN());
       } else {
-        const double v = numeric_sources_[c]();
-        update(stats_[c], v);
+        const double v = col.numeric();
+        update(col.stats, v);
         numeric_[c].push_back(v);
       }
     }
@@ -167,18 +215,6 @@ void TimeSeries::append_header(std::string& out) const {
   out += '\n';
 }
 
-void TimeSeries::append_number(std::string& out, double v, LastText* last) {
-  static_assert(sizeof(last->text) >= kShortestDoubleMaxChars, "room for any number");
-  std::uint64_t bits;
-  std::memcpy(&bits, &v, sizeof bits);
-  if (!last->valid || last->bits != bits) {
-    last->size = static_cast<unsigned char>(format_double_to(last->text, v));
-    last->bits = bits;
-    last->valid = true;
-  }
-  out.append(last->text, last->size);
-}
-
 std::string TimeSeries::to_csv() const {
   if (!keeps_history()) {
     throw std::logic_error("TimeSeries::to_csv: the rows were streamed, not kept");
@@ -187,15 +223,17 @@ std::string TimeSeries::to_csv() const {
   out.reserve((rows_ + 1) * names_.size() * 20);
   append_header(out);
   std::vector<LastText> last(names_.size());
+  char buf[kShortestDoubleMaxChars];
   for (std::size_t r = 0; r < rows_; ++r) {
     for (std::size_t c = 0; c < names_.size(); ++c) {
       if (c) {
         out += ',';
       }
-      if (is_text_[c]) {
+      if (columns_[c].is_text) {
         out += text_[c][r];
       } else {
-        append_number(out, numeric_[c][r], &last[c]);
+        out.append(buf,
+                   static_cast<std::size_t>(write_number(buf, numeric_[c][r], &last[c]) - buf));
       }
     }
     out += '\n';

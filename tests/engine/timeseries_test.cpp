@@ -89,6 +89,50 @@ TEST(TimeSeries, StreamedCsvHasTheBytesOfTheInMemoryOne) {
   EXPECT_THROW(streamed.to_csv(), std::logic_error);
 }
 
+TEST(TimeSeries, StreamedTextLongerThanTheBufferKeepsTheBytes) {
+  // Numbers are formatted straight into the stream buffer with one room check per row; a text
+  // column larger than the whole buffer must make room of its own, mid-row.
+  int k = 0;
+  const std::string long_text(700 * 1024, 'x');
+  auto add = [&](TimeSeries& ts) {
+    ts.add_column("t_s", [&k] { return counter(k); });
+    ts.add_text_column("note", [&k, &long_text] { return k % 2 ? long_text : std::string("-"); });
+    ts.add_column("steps", [&k] { return steps(k); });
+  };
+  TimeSeries kept;
+  add(kept);
+  TimeSeries streamed;
+  add(streamed);
+  const TempDir dir;
+  const fs::path path = dir / "long.csv";
+  {
+    OutputFile f(path);
+    streamed.stream_to(&f);
+    for (k = 0; k < 5; ++k) {
+      kept.sample();
+      streamed.sample();
+    }
+    streamed.finish_stream();
+    f.close();
+  }
+  EXPECT_EQ(read_file(path), kept.to_csv());
+}
+
+TEST(TimeSeries, StreamedSeriesWithoutColumnsWritesEmptyLines) {
+  TimeSeries ts;
+  const TempDir dir;
+  const fs::path path = dir / "empty.csv";
+  {
+    OutputFile f(path);
+    ts.stream_to(&f);
+    ts.sample();
+    ts.sample();
+    ts.finish_stream();
+    f.close();
+  }
+  EXPECT_EQ(read_file(path), "\n\n\n");
+}
+
 TEST(TimeSeries, RunningStatisticsMatchTheHistory) {
   int k = 0;
   TimeSeries ts;

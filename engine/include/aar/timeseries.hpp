@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <functional>
 #include <limits>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -55,7 +56,7 @@ class TimeSeries {
   /// keeps_history() (throws std::logic_error otherwise).
   const std::vector<double>& values(int column) const;
   /// Running statistics of a column (all NaN / zero for text columns).
-  const ColumnStats& stats(int column) const { return stats_[column]; }
+  const ColumnStats& stats(int column) const { return columns_[column].stats; }
   /// CSV text: a header line of names and one line per row. Only while keeps_history().
   std::string to_csv() const;
 
@@ -68,23 +69,37 @@ class TimeSeries {
     unsigned char size = 0;
     char text[32];
   };
+  // Everything sample() touches for one column, side by side.
+  struct Column {
+    std::function<double()> numeric;    // empty for a text column
+    std::function<std::string()> text;  // empty for a numeric column
+    bool is_text = false;
+    ColumnStats stats;
+    LastText last;
+  };
   void add_name(std::string name);
   void append_header(std::string& out) const;
-  static void append_number(std::string& out, double v, LastText* last);
+  // Makes room for `bytes` more characters in the stream buffer (writing out what it holds if
+  // needed); returns where they go.
+  char* stream_room(std::size_t bytes);
+  void flush_stream();
+  // Writes v at p (room for kShortestDoubleMaxChars bytes), reusing the column's previous text
+  // when the bits are the same; returns one past the end.
+  static char* write_number(char* p, double v, LastText* last);
 
   std::vector<std::string> names_;
-  std::vector<std::function<double()>> numeric_sources_;
-  std::vector<std::function<std::string()>> text_sources_;
-  std::vector<bool> is_text_;
+  std::vector<Column> columns_;
+  std::size_t numeric_columns_ = 0;
   std::function<void()> before_sample_;
   std::vector<std::vector<double>> numeric_;
   std::vector<std::vector<std::string>> text_;
-  std::vector<ColumnStats> stats_;
   std::size_t rows_ = 0;
-  // Streaming (stream_to): CSV text not yet handed to the sink, and the per-column last texts.
+  // Streaming (stream_to): CSV text not yet handed to the sink, in a plain buffer that numbers
+  // are formatted straight into (one room check per row, not per number).
   OutputFile* sink_ = nullptr;
-  std::string pending_;
-  std::vector<LastText> last_text_;
+  std::unique_ptr<char[]> stream_buf_;
+  std::size_t stream_capacity_ = 0;
+  std::size_t stream_used_ = 0;
 };
 
 /// Shortest round-trip decimal text of a double ("nan" and "inf" spelled out).
