@@ -44,10 +44,11 @@ void update(TimeSeries::ColumnStats& s, double v) {
   if (std::isnan(v)) {
     return;
   }
-  if (std::isnan(s.min) || v < s.min) {
+  // With v not NaN, !(v >= min) is "min is NaN (none yet) or v < min", in one comparison.
+  if (!(v >= s.min)) {
     s.min = v;  // the first smallest
   }
-  if (std::isnan(s.max) || v >= s.max) {
+  if (!(v < s.max)) {
     s.max = v;  // the last largest (as std::minmax_element)
   }
   if (std::isfinite(v)) {
