@@ -70,56 +70,60 @@ bool same_bits(const btTransform& a, const btTransform& b) {
   return same;
 }
 
-TEST(World, ANonCollidingBodyMovesExactlyAsInBulletsOwnWorld) {
-  const MassProperties mp = test::e7a_reference_mass();
-  // Bullet's implicit gyroscopic term: the stock world has no midpoint torque of ours.
-  auto ours =
-      std::make_unique<RigidBody>(mp, tumbling_start(), nullptr, GyroscopicTerm::kBulletImplicit);
-  RigidBody stock_body(mp, tumbling_start(), nullptr, GyroscopicTerm::kBulletImplicit);
-  WorldParams wp;
-  wp.fixed_dt_s = kH;
-  World world(wp);
-  RigidBody& b = world.add_body(std::move(ours));
-  OffsetForce f;
-  f.body = &b;
-  world.add_action(&f);
-  StockWorld stock(&stock_body);
-  for (int i = 0; i < 2400; ++i) {
-    world.step_substeps(1);
-    stock.world.stepSimulation(kH, 1, kH);
+// The same tumbling, pushed body (Bullet's implicit gyroscopic term: the stock world has no
+// midpoint torque of ours) in a World and in a stock world, stepped side by side.
+struct SideBySide {
+  static WorldParams params() {
+    WorldParams wp;
+    wp.fixed_dt_s = kH;
+    return wp;
   }
-  EXPECT_TRUE(same_bits(b.bullet().getWorldTransform(), stock_body.bullet().getWorldTransform()));
-  EXPECT_TRUE(same_bits(b.bullet().getInterpolationWorldTransform(),
-                        stock_body.bullet().getInterpolationWorldTransform()));
-  EXPECT_TRUE(same_bits(b.bullet().getLinearVelocity(), stock_body.bullet().getLinearVelocity()));
-  EXPECT_TRUE(same_bits(b.bullet().getAngularVelocity(), stock_body.bullet().getAngularVelocity()));
-  EXPECT_GT((b.p_W() - tumbling_start().p_W_m).norm(), 1000.0);  // it did move
+  World world{params()};
+  RigidBody& ours;
+  RigidBody stock_body{test::e7a_reference_mass(), tumbling_start(), nullptr,
+                       GyroscopicTerm::kBulletImplicit};
+  OffsetForce force;
+  StockWorld stock{&stock_body};
+  SideBySide()
+      : ours(
+            world.add_body(std::make_unique<RigidBody>(test::e7a_reference_mass(), tumbling_start(),
+                                                       nullptr, GyroscopicTerm::kBulletImplicit))) {
+    force.body = &ours;
+    world.add_action(&force);
+  }
+  void step(int n) {
+    for (int i = 0; i < n; ++i) {
+      world.step_substeps(1);
+      stock.world.stepSimulation(kH, 1, kH);
+    }
+  }
+};
+
+TEST(World, ANonCollidingBodyMovesExactlyAsInBulletsOwnWorld) {
+  SideBySide s;
+  s.step(2400);
+  const btRigidBody& b = s.ours.bullet();
+  const btRigidBody& stock = s.stock_body.bullet();
+  EXPECT_TRUE(same_bits(b.getWorldTransform(), stock.getWorldTransform()));
+  EXPECT_TRUE(
+      same_bits(b.getInterpolationWorldTransform(), stock.getInterpolationWorldTransform()));
+  EXPECT_TRUE(same_bits(b.getLinearVelocity(), stock.getLinearVelocity()));
+  EXPECT_TRUE(same_bits(b.getAngularVelocity(), stock.getAngularVelocity()));
+  EXPECT_GT((s.ours.p_W() - tumbling_start().p_W_m).norm(), 1000.0);  // it did move
 }
 
 // The World skips Bullet's damping (a multiplication by pow(1, dt) = 1) for its undamped bodies:
 // a body given damping must still be damped exactly as Bullet does it.
 TEST(World, ADampedBodyIsDampedExactlyAsInBulletsOwnWorld) {
-  const MassProperties mp = test::e7a_reference_mass();
-  auto ours =
-      std::make_unique<RigidBody>(mp, tumbling_start(), nullptr, GyroscopicTerm::kBulletImplicit);
-  RigidBody stock_body(mp, tumbling_start(), nullptr, GyroscopicTerm::kBulletImplicit);
-  WorldParams wp;
-  wp.fixed_dt_s = kH;
-  World world(wp);
-  RigidBody& b = world.add_body(std::move(ours));
-  b.bullet().setDamping(0.05, 0.1);
-  stock_body.bullet().setDamping(0.05, 0.1);
-  StockWorld stock(&stock_body);
-  OffsetForce f;
-  f.body = &b;
-  world.add_action(&f);
-  for (int i = 0; i < 240; ++i) {
-    world.step_substeps(1);
-    stock.world.stepSimulation(kH, 1, kH);
-  }
-  EXPECT_TRUE(same_bits(b.bullet().getLinearVelocity(), stock_body.bullet().getLinearVelocity()));
-  EXPECT_TRUE(same_bits(b.bullet().getAngularVelocity(), stock_body.bullet().getAngularVelocity()));
-  EXPECT_TRUE(same_bits(b.bullet().getWorldTransform(), stock_body.bullet().getWorldTransform()));
+  SideBySide s;
+  s.ours.bullet().setDamping(0.05, 0.1);
+  s.stock_body.bullet().setDamping(0.05, 0.1);
+  s.step(240);
+  const btRigidBody& b = s.ours.bullet();
+  const btRigidBody& stock = s.stock_body.bullet();
+  EXPECT_TRUE(same_bits(b.getLinearVelocity(), stock.getLinearVelocity()));
+  EXPECT_TRUE(same_bits(b.getAngularVelocity(), stock.getAngularVelocity()));
+  EXPECT_TRUE(same_bits(b.getWorldTransform(), stock.getWorldTransform()));
 }
 
 TEST(World, CollidingBodiesStillCollideAndOthersPassThrough) {
