@@ -43,13 +43,6 @@ void write_key(const OwnshipInputs& in, std::uint64_t* k) {
 }
 }  // namespace
 
-Ownship::Key Ownship::key_of(const OwnshipInputs& in) {
-  Key k;
-  static_assert(kAeroKeyWords == 37, "write_key writes 37 words");
-  write_key(in, k.data());
-  return k;
-}
-
 const OwnshipInputs& Ownship::refresh_inputs() {
   in_.body = body_->state_ref();
   in_.controls = controls_;
@@ -57,7 +50,8 @@ const OwnshipInputs& Ownship::refresh_inputs() {
   in_.airflow = airflow_;
   in_.alpha_dot_radps = alpha_dot_;
   in_.height_agl_m = -in_.body.p_W_m.z() - ground_altitude_m;
-  write_key(in_, in_key_.data());  // key_of(in_), in place
+  static_assert(kAeroKeyWords == 37, "write_key writes 37 words");
+  write_key(in_, in_key_.data());
   return in_;
 }
 

@@ -60,8 +60,9 @@ double WakeField::change_bound_mps(const Vec3& a, const Vec3& b) const noexcept 
 }
 
 namespace {
-// The body of WakeField::locate, inlined into interpolate_TB (three calls per look-up, six
-// look-ups per substep): the same operations, so the same index and fraction.
+// Cell index i (0 <= i <= n - 2) and fraction f in [0, 1] of coordinate c on an axis with n nodes
+// `ax` (uniform: located in O(1) with inv_step, then corrected across a node). Inlined into
+// interpolate_TB: three calls per look-up, six look-ups per substep.
 inline void locate_on(const double* ax, std::size_t n, bool uniform, double inv_step, double c,
                       std::size_t* i, double* f) noexcept {
   const std::size_t last_cell = n - 2;
@@ -83,11 +84,6 @@ inline void locate_on(const double* ax, std::size_t n, bool uniform, double inv_
   *f = std::clamp((c - ax[k]) / (ax[k + 1] - ax[k]), 0.0, 1.0);
 }
 }  // namespace
-
-void WakeField::locate(const std::vector<double>& ax, int a, double c, std::size_t* i,
-                       double* f) const noexcept {
-  locate_on(ax.data(), ax.size(), uniform_[a], inv_step_[a], c, i, f);
-}
 
 Vec3 WakeField::interpolate_TB(const Vec3& p_TB) const noexcept {
   std::size_t ix, iy, iz;

@@ -82,7 +82,6 @@ class Ownship {
   const OwnshipInputs& refresh_inputs();
   /// air_data(in_.body, in_.airflow), worked out once per distinct input.
   const AeroState& air_now();
-  static Key key_of(const OwnshipInputs& in);
 
   AircraftParams p_;
   RigidBody* body_;

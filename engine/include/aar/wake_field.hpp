@@ -43,11 +43,6 @@ class WakeField {
   Vec3 box_max_m() const { return hi_; }
 
  private:
-  /// Cell index i (0 <= i <= n - 2) and fraction in [0, 1] of coordinate c on axis a (whose
-  /// nodes are `ax`).
-  void locate(const std::vector<double>& ax, int axis, double c, std::size_t* i,
-              double* f) const noexcept;
-
   WakeTable table_;
   double fade_m_;
   Vec3 lo_, hi_;
