@@ -262,13 +262,19 @@ TEST(World, FrameLengthThatIsNotAMultipleOfTheStepCarriesTheRemainder) {
   EXPECT_EQ(world.substeps(), 2400);  // 10 s, none dropped
 }
 
-TEST(RigidBody, StateRoundTripsThroughPrincipalAxes) {
-  World world({kH, kG});
+// A moving, rotated, turning body state (nothing zero but, if asked, the sideways velocity).
+RigidBodyState moving_state(double v_y_mps) {
   RigidBodyState s;
   s.p_W_m = Vec3(1, 2, -3);
-  s.v_W_mps = Vec3(200, 5, -1);
+  s.v_W_mps = Vec3(200, v_y_mps, -1);
   s.R_W_OB = rotation_W_from_euler(0.3, 0.05, -0.1);
   s.w_OB_radps = Vec3(0.01, -0.02, 0.03);
+  return s;
+}
+
+TEST(RigidBody, StateRoundTripsThroughPrincipalAxes) {
+  World world({kH, kG});
+  const RigidBodyState s = moving_state(5.0);
   RigidBody& b = world.add_body(std::make_unique<RigidBody>(test::e7a_reference_mass(), s));
   EXPECT_LT((b.R_W_OB() - s.R_W_OB).cwiseAbs().maxCoeff(), 1e-14);
   EXPECT_LT((b.w_OB() - s.w_OB_radps).norm(), 1e-15);
@@ -282,11 +288,7 @@ TEST(RigidBody, StateRoundTripsThroughPrincipalAxes) {
 // to any one of its 18 words (and the sign of a zero) must be seen, whoever writes it.
 TEST(RigidBody, StateReadOutSeesEveryWriteToTheBulletBody) {
   World world({kH, kG});
-  RigidBodyState s;
-  s.p_W_m = Vec3(1, 2, -3);
-  s.v_W_mps = Vec3(200, 0.0, -1);
-  s.R_W_OB = rotation_W_from_euler(0.3, 0.05, -0.1);
-  s.w_OB_radps = Vec3(0.01, -0.02, 0.03);
+  const RigidBodyState s = moving_state(0.0);  // an exact zero, whose sign a write may flip
   RigidBody& b = world.add_body(std::make_unique<RigidBody>(test::e7a_reference_mass(), s));
   btRigidBody& bt = b.bullet();
   auto expect_fresh = [&b](const char* what) {
