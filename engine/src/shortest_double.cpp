@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <cstring>
 
+#include "decimal_digits.hpp"
 #include "shortest_double_table.hpp"
 
 namespace aar {
@@ -12,22 +13,7 @@ using shortest_double_detail::kPow10Inv;
 using shortest_double_detail::kPow10InvMinK;
 using shortest_double_detail::U128Parts;
 
-__extension__ typedef unsigned __int128 u128;  // GCC/Clang; __extension__ keeps -Wpedantic quiet
-
-// The integer logarithms below are exact over the whole double range: the table generator
-// checks each against exact rational arithmetic.
-// floor(log10(2^q)) for q in [-1074, 971].
-int floor_log10_pow2(int q) {
-  return (q * 315653) >> 20;
-}
-// floor(log10(3/4 * 2^q)) for q in [-1074, 971].
-int floor_log10_three_quarters_pow2(int q) {
-  return (q * 1262611 - 524031) >> 22;
-}
-// floor(log2(10^k)) for k in [-292, 324].
-int floor_log2_pow10(int k) {
-  return (k * 1741647) >> 19;
-}
+using namespace decimal_detail;  // NOLINT: the shared digit helpers
 
 // Round to odd of (g * cp) / 2^128: the integer part, with its lowest bit set if the fraction is
 // not zero. g is the 128-bit upper approximation of a power of ten (relative error < 2^-127) and
@@ -43,69 +29,6 @@ std::uint64_t round_to_odd(const U128Parts& g, std::uint64_t cp) {
       static_cast<std::uint64_t>(hi >> 64) + static_cast<std::uint64_t>(mid >> 64);
   const std::uint64_t fraction = static_cast<std::uint64_t>(mid);
   return integer | (fraction != 0 ? 1u : 0u);
-}
-
-constexpr std::uint64_t kPow10[] = {1ull,
-                                    10ull,
-                                    100ull,
-                                    1000ull,
-                                    10000ull,
-                                    100000ull,
-                                    1000000ull,
-                                    10000000ull,
-                                    100000000ull,
-                                    1000000000ull,
-                                    10000000000ull,
-                                    100000000000ull,
-                                    1000000000000ull,
-                                    10000000000000ull,
-                                    100000000000000ull,
-                                    1000000000000000ull,
-                                    10000000000000000ull,
-                                    100000000000000000ull,
-                                    1000000000000000000ull,
-                                    10000000000000000000ull};
-
-// Number of decimal digits of d >= 1.
-int digit_count(std::uint64_t d) {
-  const int bits = 64 - __builtin_clzll(d);
-  const int t = (bits * 1233) >> 12;  // floor(log10(2^bits)), or one less
-  return t + (d >= kPow10[t] ? 1 : 0);
-}
-
-constexpr char kDigitPairs[] =
-    "00010203040506070809101112131415161718192021222324252627282930313233343536373839"
-    "40414243444546474849505152535455565758596061626364656667686970717273747576777879"
-    "8081828384858687888990919293949596979899";
-
-void write_pair(char* p, std::uint32_t two_digits) {
-  std::memcpy(p, kDigitPairs + 2 * two_digits, 2);
-}
-
-// Writes exactly eight digits of x < 10^8 (leading zeros included) at p, all at once: the two
-// halves of four digits in 32-bit lanes, split into pairs in 16-bit lanes, then into digits in
-// bytes. No lane overflows: 9999 * 5243 < 2^26, 99 * 103 < 2^14.
-void write_eight(char* p, std::uint32_t x) {
-  const std::uint64_t y = (x / 10000) | (static_cast<std::uint64_t>(x % 10000) << 32);
-  const std::uint64_t hundreds = ((y * 5243) >> 19) & 0x0000007f0000007full;  // lane / 100
-  const std::uint64_t pairs = hundreds | ((y - hundreds * 100) << 16);
-  const std::uint64_t tens = ((pairs * 103) >> 10) & 0x000f000f000f000full;  // lane / 10
-  std::uint64_t bytes = tens | ((pairs - tens * 10) << 8) | 0x3030303030303030ull;
-#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_BIG_ENDIAN__
-  bytes = __builtin_bswap64(bytes);
-#endif
-  std::memcpy(p, &bytes, 8);
-}
-
-// Writes the n digits of d (10^(n-1) <= d < 10^n, n <= 17) at p followed by 17 - n zeros: always
-// 17 characters, so that no length decides a branch.
-void write_seventeen(char* p, std::uint64_t d, int n) {
-  const std::uint64_t d17 = d * kPow10[17 - n];
-  const std::uint64_t first = d17 / 10000000000000000ull;
-  const std::uint64_t rest = d17 - first * 10000000000000000ull;
-  p[0] = static_cast<char>('0' + first);
-  write_eight(p + 1, static_cast<std::uint32_t>(rest / 100000000));
-  write_eight(p + 9, static_cast<std::uint32_t>(rest % 100000000));
 }
 
 // Writes the decimal digits of d (no leading zeros) so that the last one is at end[-1].
@@ -134,26 +57,6 @@ char* write_exact_integer(char* p, std::uint64_t c, int q, int length) {
     write_digits_backward(end - 19, high);
   }
   return end;
-}
-
-// Removes the trailing zeros of d (at most 15 of them) into the exponent.
-void strip_trailing_zeros(std::uint64_t* d, int* exponent) {
-  if (*d % 100000000 == 0) {
-    *d /= 100000000;
-    *exponent += 8;
-  }
-  if (*d % 10000 == 0) {
-    *d /= 10000;
-    *exponent += 4;
-  }
-  if (*d % 100 == 0) {
-    *d /= 100;
-    *exponent += 2;
-  }
-  if (*d % 10 == 0) {
-    *d /= 10;
-    *exponent += 1;
-  }
 }
 
 // The shortest decimal d * 10^exponent in the rounding interval of c * 2^q (c > 0), nearest to
