@@ -1,5 +1,6 @@
-// Number formatting for the outputs: aar::to_chars_shortest against libstdc++'s std::to_chars
-// (which it replaces, writing the same bytes), per number, over
+// Number formatting for the outputs, per number: aar::to_chars_shortest against libstdc++'s
+// std::to_chars (which it replaces, writing the same bytes), and aar::to_chars_significant at the
+// time history's default 10 digits and at 17 against snprintf("%.*g") (same bytes), over
 //  - Mix: what a run writes (timeseries.csv of latched_hold is ~85 % 16-17 digit values,
 //    about half of them small enough for scientific notation, the rest short decimals and
 //    integers): 80 % full-precision values log-uniform in 1e-9..1e7 of both signs, 10 % short
@@ -10,10 +11,12 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <random>
 #include <vector>
 
 #include "aar/shortest_double.hpp"
+#include "aar/significant_double.hpp"
 
 namespace {
 
@@ -60,6 +63,18 @@ char* ours(char* buf, double x) {
   return aar::to_chars_shortest(buf, x);
 }
 
+char* snprintf_10(char* buf, double x) {
+  return buf + std::snprintf(buf, 64, "%.10g", x);
+}
+
+char* significant_10(char* buf, double x) {
+  return aar::to_chars_significant(buf, x, 10);
+}
+
+char* significant_17(char* buf, double x) {
+  return aar::to_chars_significant(buf, x, 17);
+}
+
 void BM_StdToChars_Mix(benchmark::State& s) {
   run(s, Kind::kMix, std_to_chars);
 }
@@ -78,11 +93,31 @@ void BM_StdToChars_Short(benchmark::State& s) {
 void BM_Shortest_Short(benchmark::State& s) {
   run(s, Kind::kShort, ours);
 }
+void BM_Snprintf10_Mix(benchmark::State& s) {
+  run(s, Kind::kMix, snprintf_10);
+}
+void BM_Significant10_Mix(benchmark::State& s) {
+  run(s, Kind::kMix, significant_10);
+}
+void BM_Significant17_Mix(benchmark::State& s) {
+  run(s, Kind::kMix, significant_17);
+}
+void BM_Significant10_Full(benchmark::State& s) {
+  run(s, Kind::kFull, significant_10);
+}
+void BM_Significant10_Short(benchmark::State& s) {
+  run(s, Kind::kShort, significant_10);
+}
 BENCHMARK(BM_StdToChars_Mix);
 BENCHMARK(BM_Shortest_Mix);
 BENCHMARK(BM_StdToChars_Full);
 BENCHMARK(BM_Shortest_Full);
 BENCHMARK(BM_StdToChars_Short);
 BENCHMARK(BM_Shortest_Short);
+BENCHMARK(BM_Snprintf10_Mix);
+BENCHMARK(BM_Significant10_Mix);
+BENCHMARK(BM_Significant17_Mix);
+BENCHMARK(BM_Significant10_Full);
+BENCHMARK(BM_Significant10_Short);
 
 }  // namespace
