@@ -199,6 +199,15 @@ RunResult run_scenario(const ScenarioSpec& spec, const RunOptions& options) {
   summary["physics_rate_hz"] = spec.simulation.physics_rate_hz;
   summary["output_rate_hz"] = spec.simulation.output_rate_hz;
   summary["output_rows"] = sim.series().rows();
+  summary["output_digits"] = spec.simulation.output_digits == 0
+                                 ? nlohmann::ordered_json("shortest")
+                                 : nlohmann::ordered_json(spec.simulation.output_digits);
+  {
+    char hex[17];
+    std::snprintf(hex, sizeof hex, "%016llx",
+                  static_cast<unsigned long long>(sim.series().digest()));
+    summary["timeseries_digest"] = hex;  // every sampled value bit for bit (TimeSeries::digest)
+  }
   summary["wall_time_s"] = r.wall_time_s;
   summary["real_time_factor"] = r.real_time_factor;
   summary["startup_s"] = r.startup_s;

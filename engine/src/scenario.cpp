@@ -2,6 +2,7 @@
 
 #include <filesystem>
 
+#include "aar/input_error.hpp"
 #include "aar/scenario_document.hpp"
 #include "aar/units.hpp"
 #include "aar/yaml_reader.hpp"
@@ -16,7 +17,26 @@ SimulationSpec read_simulation(const YamlMap& m) {
   s.output_rate_hz =
       m.number_or("output_rate_hz", 50.0, Range::open_closed(0.0, s.physics_rate_hz));
   s.random_seed = m.integer_or("random_seed", 0, Range::closed(0, 9e15));
-  m.finish({"duration_s", "physics_rate_hz", "output_rate_hz", "random_seed"});
+  if (m.has("output_digits")) {
+    const std::string text = m.string("output_digits");
+    if (text == "shortest") {
+      s.output_digits = 0;
+    } else {
+      // Read as a number only if it is not the word, so that the error names both forms.
+      const char* expected = "a whole number of significant digits from 1 to 17, or shortest";
+      double v = 0.0;
+      try {
+        v = m.number("output_digits");
+      } catch (const InputError&) {
+        throw m.error("output_digits", "'" + text + "'", expected);
+      }
+      if (!(v >= 1.0 && v <= 17.0) || v != static_cast<int>(v)) {
+        throw m.error("output_digits", text, expected);
+      }
+      s.output_digits = static_cast<int>(v);
+    }
+  }
+  m.finish({"duration_s", "physics_rate_hz", "output_rate_hz", "random_seed", "output_digits"});
   return s;
 }
 

@@ -101,6 +101,7 @@ class Simulation::EventFirer final : public Action {
 };
 
 Simulation::Simulation(const ScenarioSpec& spec) : spec_(spec) {
+  series_.set_digits(spec_.simulation.output_digits);
   WorldParams wp;
   wp.fixed_dt_s = 1.0 / spec_.simulation.physics_rate_hz;
   wp.gravity_mps2 = spec_.forces.gravity ? units::kG0 : 0.0;

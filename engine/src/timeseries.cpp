@@ -9,16 +9,32 @@
 
 #include "aar/output_file.hpp"
 #include "aar/shortest_double.hpp"
+#include "aar/significant_double.hpp"
 
 namespace aar {
 namespace {
 
 // Rows are handed to the sink in chunks of about this many bytes.
 constexpr std::size_t kStreamChunkBytes = 256 * 1024;
+static_assert(kSignificantDoubleMaxChars == kShortestDoubleMaxChars, "one room for either form");
 
-// format_double at p (room for kShortestDoubleMaxChars bytes, all of which may be written);
-// returns one past the end. Zero, infinities and NaN share one test.
-char* format_double_at(char* p, double v, std::uint64_t bits) {
+constexpr std::uint64_t kFnvPrime = 1099511628211ull;
+
+std::uint64_t digest_add(std::uint64_t h, std::uint64_t word) {
+  return (h ^ word) * kFnvPrime;
+}
+
+std::uint64_t digest_add(std::uint64_t h, const std::string& text) {
+  for (const char ch : text) {
+    h = digest_add(h, static_cast<unsigned char>(ch));
+  }
+  return digest_add(h, 0x100);  // the end of the text: "ab","c" differs from "a","bc"
+}
+
+// format_double at p (room for kShortestDoubleMaxChars bytes, all of which may be written), with
+// `digits` significant digits (0: shortest); returns one past the end. Zero, infinities and NaN
+// share one test.
+char* format_double_at(char* p, double v, std::uint64_t bits, int digits) {
   const std::uint64_t magnitude2 = bits << 1;  // the sign shifted out
   constexpr std::uint64_t kInf2 = std::uint64_t{0x7ff} << 53;
   if (magnitude2 - 1 >= kInf2 - 1) {  // zero (wraps to the top), infinity or NaN
@@ -37,7 +53,7 @@ char* format_double_at(char* p, double v, std::uint64_t bits) {
     std::memcpy(p, "-inf", 4);
     return p + 4;
   }
-  return to_chars_shortest(p, v);
+  return digits == 0 ? to_chars_shortest(p, v) : to_chars_significant(p, v, digits);
 }
 
 void update(TimeSeries::ColumnStats& s, double v) {
@@ -63,7 +79,7 @@ std::string format_double(double v) {
   char buf[kShortestDoubleMaxChars];
   std::uint64_t bits;
   std::memcpy(&bits, &v, sizeof bits);
-  return std::string(buf, format_double_at(buf, v, bits));
+  return std::string(buf, format_double_at(buf, v, bits, 0));
 }
 
 void TimeSeries::add_name(std::string name) {
@@ -86,6 +102,17 @@ void TimeSeries::add_text_column(std::string name, std::function<std::string()> 
   add_name(std::move(name));
   columns_.back().text = std::move(source);
   columns_.back().is_text = true;
+}
+
+void TimeSeries::set_digits(int significant_digits) {
+  if (rows_ != 0) {
+    throw std::logic_error("TimeSeries: set_digits must come before the first sample");
+  }
+  if (significant_digits < 0 || significant_digits > 17) {
+    throw std::invalid_argument("TimeSeries::set_digits: " + std::to_string(significant_digits) +
+                                " is not 0 (shortest) or 1 to 17 significant digits");
+  }
+  digits_ = significant_digits;
 }
 
 void TimeSeries::stream_to(OutputFile* sink) {
@@ -126,7 +153,7 @@ void TimeSeries::finish_stream() {
   }
 }
 
-char* TimeSeries::write_number(char* p, double v, LastText* last) {
+char* TimeSeries::write_number(char* p, double v, int digits, LastText* last) {
   static_assert(sizeof(last->text) >= kShortestDoubleMaxChars, "room for any number");
   std::uint64_t bits;
   std::memcpy(&bits, &v, sizeof bits);
@@ -134,7 +161,7 @@ char* TimeSeries::write_number(char* p, double v, LastText* last) {
     std::memcpy(p, last->text, kShortestDoubleMaxChars);  // fixed size: no length-driven copy
     return p + last->size;
   }
-  char* const end = format_double_at(p, v, bits);
+  char* const end = format_double_at(p, v, bits, digits);
   std::memcpy(last->text, p, kShortestDoubleMaxChars);
   last->size = static_cast<unsigned char>(end - p);
   last->bits = bits;
@@ -147,6 +174,8 @@ void TimeSeries::sample() {
     before_sample_();
   }
   const std::size_t n = columns_.size();
+  const int digits = digits_;
+  std::uint64_t h = digest_;
   if (sink_) {
     // Room for every number and its separator; a text column asks for its own.
     const std::size_t row_bytes = numeric_columns_ * (kShortestDoubleMaxChars + 1) + 1;
@@ -155,6 +184,7 @@ void TimeSeries::sample() {
       Column& col = columns_[c];
       if (col.is_text) {
         const std::string s = col.text();
+        h = digest_add(h, s);
         stream_used_ = static_cast<std::size_t>(p - stream_buf_.get());
         p = stream_room(s.size() + 1 + row_bytes);
         std::memcpy(p, s.data(), s.size());
@@ -162,7 +192,10 @@ void TimeSeries::sample() {
       } else {
         const double v = col.numeric();
         update(col.stats, v);
-        p = write_number(p, v, &col.last);
+        std::uint64_t bits;
+        std::memcpy(&bits, &v, sizeof bits);
+        h = digest_add(h, bits);
+        p = write_number(p, v, digits, &col.last);
       }
       *p++ = ',';
     }
@@ -179,14 +212,19 @@ void TimeSeries::sample() {
       Column& col = columns_[c];
       if (col.is_text) {
         text_[c].push_back(col.text());
+        h = digest_add(h, text_[c].back());
         numeric_[c].push_back(std::numeric_limits<double>::quiet_NaN());
       } else {
         const double v = col.numeric();
         update(col.stats, v);
+        std::uint64_t bits;
+        std::memcpy(&bits, &v, sizeof bits);
+        h = digest_add(h, bits);
         numeric_[c].push_back(v);
       }
     }
   }
+  digest_ = h;
   ++rows_;
 }
 
@@ -233,8 +271,8 @@ std::string TimeSeries::to_csv() const {
       if (columns_[c].is_text) {
         out += text_[c][r];
       } else {
-        out.append(buf,
-                   static_cast<std::size_t>(write_number(buf, numeric_[c][r], &last[c]) - buf));
+        out.append(buf, static_cast<std::size_t>(
+                            write_number(buf, numeric_[c][r], digits_, &last[c]) - buf));
       }
     }
     out += '\n';

@@ -312,6 +312,22 @@ TEST(Scenarios, SameScenarioSameBytes) {
   const RunOutput b = run("approach_and_contact.yaml", "--set simulation.duration_s=60", tmp, "b");
   EXPECT_EQ(a.csv, b.csv);
   EXPECT_EQ(read_file(tmp / "a" / "events.csv"), read_file(tmp / "b" / "events.csv"));
+  // The same doubles, not only the same 10-digit text; and a run with every bit written shows
+  // the same fingerprint (it is of the values, not of the text).
+  EXPECT_EQ(a.summary["output_digits"], 10);
+  ASSERT_EQ(a.summary["timeseries_digest"].get<std::string>().size(), 16u);
+  EXPECT_EQ(a.summary["timeseries_digest"], b.summary["timeseries_digest"]);
+  const RunOutput c =
+      run("approach_and_contact.yaml",
+          "--set simulation.duration_s=60 --set simulation.output_digits=shortest", tmp, "c");
+  EXPECT_EQ(c.summary["output_digits"], "shortest");
+  EXPECT_EQ(c.summary["timeseries_digest"], a.summary["timeseries_digest"]);
+  EXPECT_NE(c.csv, a.csv);
+  ASSERT_EQ(c.columns["p_W_x_m"].size(), a.columns["p_W_x_m"].size());
+  for (std::size_t i = 0; i < a.columns["p_W_x_m"].size(); ++i) {
+    const double full = c.columns["p_W_x_m"][i];
+    EXPECT_NEAR(a.columns["p_W_x_m"][i], full, 5e-10 * std::abs(full)) << i;  // 10 digits
+  }
 }
 
 // Bad input: the message names file:line:column, key path, found, expected; exit 2; no output.
@@ -335,6 +351,13 @@ TEST(Scenarios, BadInputIsRefusedBeforeAnythingRuns) {
        "bad.yaml:3:15: simulation.duration_s: found 'ten', expected a number in (0, 10000000]"},
       {"out of range", true, "simulation:\n  duration_s: 10\n  physics_rate_hz: -240\n",
        "bad.yaml:4:20: simulation.physics_rate_hz: found -240, expected a number in (0, 10000]"},
+      {"output digits not a number", true, "simulation:\n  output_digits: many\n",
+       "bad.yaml:3:18: simulation.output_digits: found 'many', expected a whole number of "
+       "significant digits from 1 to 17, or shortest"},
+      {"output digits out of range", true, "simulation:\n  output_digits: 18\n",
+       "bad.yaml:3:18: simulation.output_digits: found 18, expected a whole number"},
+      {"output digits not whole", true, "simulation:\n  output_digits: 6.5\n",
+       "bad.yaml:3:18: simulation.output_digits: found 6.5, expected a whole number"},
       {"inconsistent units", true, "tanker:\n  speed_kt: 280\n",
        "tanker.speed_kt: found unknown key 'speed_kt'"},
       {"bad boom value", true, "boom:\n  K_x_N_per_m: -5\n",

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <limits>
 #include <sstream>
@@ -184,6 +185,104 @@ TEST(TimeSeries, TheBeforeSampleHookRunsOnceBeforeEveryRowsColumns) {
   EXPECT_EQ(calls, 2);
   EXPECT_EQ(ts.values(0), (std::vector<double>{10.0, 20.0}));
   EXPECT_EQ(ts.values(1), (std::vector<double>{11.0, 21.0}));
+}
+
+// With set_digits(n) every number is printf's "%.*g" text (zeros and non-finite values as in the
+// shortest form), streamed or kept; set_digits(0) is the shortest form.
+TEST(TimeSeries, DigitsGivePrintfsTextStreamedOrKept) {
+  for (const int digits : {3, 10, 17}) {
+    int k = 0;
+    TimeSeries kept;
+    kept.set_digits(digits);
+    add_columns(kept, &k);
+    TimeSeries streamed;
+    streamed.set_digits(digits);
+    add_columns(streamed, &k);
+    const TempDir dir;
+    const fs::path path = dir / "digits.csv";
+    {
+      OutputFile f(path);
+      streamed.stream_to(&f);
+      for (k = 0; k < 30; ++k) {
+        kept.sample();
+        streamed.sample();
+      }
+      streamed.finish_stream();
+      f.close();
+    }
+    const std::string csv = kept.to_csv();
+    EXPECT_EQ(read_file(path), csv) << digits;
+    auto g = [digits](double v) {
+      if (v == 0.0) return std::string("0");
+      if (std::isnan(v)) return std::string("nan");
+      char buf[64];
+      return std::string(
+          buf, static_cast<std::size_t>(std::snprintf(buf, sizeof buf, "%.*g", digits, v)));
+    };
+    std::istringstream lines(csv);
+    std::string line;
+    std::getline(lines, line);
+    for (int r = 0; r < 30; ++r) {
+      std::getline(lines, line);
+      EXPECT_EQ(line, g(counter(r)) + "," + g(-123456.78901234567) + "," +
+                          (r % 3 ? "latched" : "free") + "," + g(steps(r)) + "," + g(specials(r)))
+          << digits << " digits, row " << r;
+    }
+    EXPECT_EQ(kept.digits(), digits);
+  }
+  // 17 digits keep every bit of these values (but are not the shortest text); 3 do not.
+  TimeSeries ts;
+  ts.add_column("x", [] { return 0.1; });
+  ts.set_digits(17);
+  ts.sample();
+  EXPECT_EQ(ts.to_csv(), "x\n0.10000000000000001\n");
+  TimeSeries shortest;
+  shortest.add_column("x", [] { return 0.1; });
+  shortest.sample();
+  EXPECT_EQ(shortest.digits(), 0);
+  EXPECT_EQ(shortest.to_csv(), "x\n0.1\n");
+}
+
+TEST(TimeSeries, DigitsAreChosenBeforeTheFirstSampleAndInRange) {
+  TimeSeries ts;
+  ts.add_column("x", [] { return 1.0; });
+  EXPECT_THROW(ts.set_digits(-1), std::invalid_argument);
+  EXPECT_THROW(ts.set_digits(18), std::invalid_argument);
+  ts.set_digits(1);
+  ts.sample();
+  EXPECT_THROW(ts.set_digits(5), std::logic_error);
+}
+
+// The digest follows every bit of every value, whatever the text shows: one ulp that 6 digits
+// hide changes it, as does moving a character from one text cell to the next; the same values
+// give the same digest, streamed or kept, at any number of digits.
+TEST(TimeSeries, DigestFollowsEveryBitWhateverTheDigits) {
+  auto run = [](double x_at_5, const std::string& a, const std::string& b, int digits,
+                bool stream) {
+    int k = 0;
+    TimeSeries ts;
+    ts.set_digits(digits);
+    ts.add_column("x", [&] { return k == 5 ? x_at_5 : 0.25 * k; });
+    ts.add_text_column("a", [&] { return k == 2 ? a : std::string("-"); });
+    ts.add_text_column("b", [&] { return k == 2 ? b : std::string("-"); });
+    const TempDir dir;
+    OutputFile f(dir / "d.csv");
+    if (stream) ts.stream_to(&f);
+    for (k = 0; k < 8; ++k) ts.sample();
+    if (stream) ts.finish_stream();
+    f.close();
+    return std::make_pair(ts.digest(), read_file(dir / "d.csv") + (stream ? "" : ts.to_csv()));
+  };
+  const double x = 1.25;
+  const auto base = run(x, "ab", "c", 6, false);
+  EXPECT_EQ(run(x, "ab", "c", 6, true).first, base.first);
+  EXPECT_EQ(run(x, "ab", "c", 17, false).first, base.first);
+  EXPECT_EQ(run(x, "ab", "c", 0, true).first, base.first);
+  const auto ulp = run(std::nextafter(x, 2.0), "ab", "c", 6, false);
+  EXPECT_EQ(ulp.second, base.second);  // the text cannot tell them apart
+  EXPECT_NE(ulp.first, base.first);
+  EXPECT_NE(run(x, "a", "bc", 6, false).first, base.first);
+  EXPECT_NE(run(-0.0 * x, "ab", "c", 6, false).first, run(0.0, "ab", "c", 6, false).first);
 }
 
 TEST(TimeSeries, StreamingStartsBeforeTheFirstSample) {

@@ -26,6 +26,10 @@ struct SimulationSpec {
   double physics_rate_hz = 240.0;  ///< internal step rate, (0, 10000]
   double output_rate_hz = 50.0;    ///< recording rate, (0, physics_rate_hz]
   long long random_seed = 0;       ///< every random draw comes from this
+  /// Significant digits of the numbers in timeseries.csv, 1 to 17, or 0 (`shortest` in the file)
+  /// for the shortest text that reads back to the same double.
+  int output_digits = kDefaultOutputDigits;
+  static constexpr int kDefaultOutputDigits = 10;
 };
 
 /// Switches for each contribution (all on by default).

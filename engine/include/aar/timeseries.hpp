@@ -1,8 +1,10 @@
 #pragma once
 /// @file timeseries.hpp
 /// The recorded time history: named columns (each name carries its unit, e.g. `p_W_x_m`), one row
-/// per output sample. Numbers are written in the shortest form that reads back to the same double,
-/// so the same run gives the same bytes.
+/// per output sample. Numbers are written with a chosen number of significant digits, as printf's
+/// "%.*g" writes them (set_digits), or in the shortest form that reads back to the same double
+/// (set_digits(0)); the same run gives the same bytes either way. digest() fingerprints the exact
+/// bits of every sample, whatever the text shows of them.
 ///
 /// Two ways to record: by default every row is kept in memory (values(), to_csv()); a run instead
 /// streams each row as CSV text to a file as it is sampled (stream_to()), so that the history never
@@ -37,6 +39,14 @@ class TimeSeries {
   /// Called at the start of every sample(), before any column's source: lets several columns
   /// share what they would each work out (one Euler-angle evaluation for three angle columns).
   void set_before_sample(std::function<void()> hook) { before_sample_ = std::move(hook); }
+  /// Significant digits of the numbers in the CSV text, 1 to 17, or 0 for the shortest text that
+  /// reads back to the same double (the default). Before the first sample.
+  void set_digits(int significant_digits);
+  int digits() const { return digits_; }
+  /// A fingerprint of every value sampled so far, bit for bit (each numeric value's 64 bits and
+  /// each text's bytes, in order): FNV-1a over 64-bit words. Any single changed value changes it,
+  /// whatever the number of digits written.
+  std::uint64_t digest() const { return digest_; }
   /// From now on, writes the CSV text (the header, then every row as it is sampled) to `sink`
   /// instead of keeping the rows in memory. Before the first sample; `sink` must outlive the
   /// series or the call to finish_stream(), which writes out what is still buffered.
@@ -83,9 +93,10 @@ class TimeSeries {
   // needed); returns where they go.
   char* stream_room(std::size_t bytes);
   void flush_stream();
-  // Writes v at p (room for kShortestDoubleMaxChars bytes), reusing the column's previous text
-  // when the bits are the same; returns one past the end.
-  static char* write_number(char* p, double v, LastText* last);
+  // Writes v at p (room for kShortestDoubleMaxChars bytes) with `digits` significant digits (0:
+  // shortest), reusing the column's previous text when the bits are the same; returns one past the
+  // end.
+  static char* write_number(char* p, double v, int digits, LastText* last);
 
   std::vector<std::string> names_;
   std::vector<Column> columns_;
@@ -94,6 +105,8 @@ class TimeSeries {
   std::vector<std::vector<double>> numeric_;
   std::vector<std::vector<std::string>> text_;
   std::size_t rows_ = 0;
+  int digits_ = 0;
+  std::uint64_t digest_ = 14695981039346656037ull;  // the FNV-1a offset basis
   // Streaming (stream_to): CSV text not yet handed to the sink, in a plain buffer that numbers
   // are formatted straight into (one room check per row, not per number).
   OutputFile* sink_ = nullptr;
