@@ -233,6 +233,62 @@ TEST(ConstraintBoom, LatchAndDisconnectWithoutASpike) {
   EXPECT_LT(max_rate_after, rate_at_disc + 1e-3);
 }
 
+// v_W_nozzle() is kept while the telescope's pose, velocities and the substep are unchanged bit
+// for bit (the latch envelope and the joint state both ask for it after a substep). Each input,
+// changed on its own, must give the chord velocity of the new state, worked out here by hand; a
+// memo that missed one of them would return the old value.
+TEST(ConstraintBoom, NozzleVelocityFollowsEveryInputOfTheTelescope) {
+  ConstraintRig rig(free_boom(TankerMotion::kTurn));
+  JointState cmd;
+  cmd.theta_rad = 0.1;
+  cmd.psi_rad = -0.1;
+  cmd.x_m = 1.5;
+  rig.boom().set_command(cmd);
+  rig.run(0.5);  // moving relative to a turning tanker: every velocity component non-zero
+  ConstraintBoom& b = rig.boom();
+  btRigidBody& tel = b.telescope_body();
+  const double h = rig.world().fixed_dt_s();
+  auto by_hand = [&] {
+    const Vec3 w = to_eigen(tel.getAngularVelocity());
+    const Vec3 r = b.p_W_nozzle() - to_eigen(tel.getCenterOfMassPosition());
+    const Eigen::AngleAxisd back(-w.norm() * h, w.normalized());
+    return Vec3(to_eigen(tel.getLinearVelocity()) + (r - back * r) / h);
+  };
+  const Vec3 v0 = b.v_W_nozzle();
+  ASSERT_GT(to_eigen(tel.getAngularVelocity()).norm(), 0.0);
+  EXPECT_EQ(v0, by_hand());
+  EXPECT_EQ(b.v_W_nozzle(), v0);  // asked again: the same
+  const btTransform tr0 = tel.getCenterOfMassTransform();
+  const btVector3 v_lin0 = tel.getLinearVelocity();
+  const btVector3 w0 = tel.getAngularVelocity();
+  auto restore = [&] {
+    tel.setCenterOfMassTransform(tr0);
+    tel.setLinearVelocity(v_lin0);
+    tel.setAngularVelocity(w0);
+  };
+  tel.setLinearVelocity(v_lin0 + btVector3(0.0, 0.0, 0.25));
+  EXPECT_NE(b.v_W_nozzle(), v0);
+  EXPECT_EQ(b.v_W_nozzle(), by_hand());
+  restore();
+  tel.setAngularVelocity(w0 * 1.5);
+  EXPECT_NE(b.v_W_nozzle(), v0);
+  EXPECT_EQ(b.v_W_nozzle(), by_hand());
+  restore();
+  btTransform turned = tr0;
+  turned.setBasis(btMatrix3x3(btQuaternion(btVector3(0, 1, 0), 0.2)) * tr0.getBasis());
+  tel.setCenterOfMassTransform(turned);
+  EXPECT_NE(b.v_W_nozzle(), v0);
+  EXPECT_EQ(b.v_W_nozzle(), by_hand());
+  restore();
+  // The origin moves the nozzle and the CG alike (r is unchanged to rounding): compare by hand.
+  btTransform moved = tr0;
+  moved.setOrigin(tr0.getOrigin() + btVector3(1234.5, -0.3, 0.7));
+  tel.setCenterOfMassTransform(moved);
+  EXPECT_EQ(b.v_W_nozzle(), by_hand());
+  restore();
+  EXPECT_EQ(b.v_W_nozzle(), v0);
+}
+
 TEST(ConstraintBoom, RefusesUnphysicalParameters) {
   World world(WorldParams{1.0 / 240.0, 9.80665, SolverKind::kMlcpDantzig, 10});
   RigidBody& own =

@@ -18,9 +18,12 @@ BoomCoordinates analytical_coordinates(const BoomGeometry& g, const JointState& 
 }
 
 BoomCoordinates analytical_coordinates(const BoomGeometry& g, const GeometryRotations& rot,
-                                       const JointState& s) noexcept {
+                                       const JointState& s, Mat3* J_TB) noexcept {
   const ConstraintBoomGeometry c = constraint_geometry_of(g);
   const Mat3 J = nozzle_jacobian_TB(c, s.q());
+  if (J_TB != nullptr) {
+    *J_TB = J;
+  }
   // p_TB_nozzle(c, s.q()) from the same sines and cosines: the pivot plus d u, u = -J.col(2).
   const Vec3 u = -J.col(2);
   const Vec3 p_TB = (c.p_TB_pivot_m + (c.length_full_m - s.x_m) * u) - g.p_TB_pivot_m;
@@ -70,13 +73,20 @@ JointLoads analytical_joint_loads(const BoomParams& p, const JointState& s, doub
 JointLoads analytical_joint_loads(const BoomParams& p, const GeometryRotations& rot,
                                   const JointState& s, const BoomCoordinates& q_a, double F_rmp,
                                   Vec3* F_TB_exact) noexcept {
+  return analytical_joint_loads(p, rot, q_a,
+                                nozzle_jacobian_TB(constraint_geometry_of(p.geometry), s.q()),
+                                F_rmp, F_TB_exact);
+}
+
+JointLoads analytical_joint_loads(const BoomParams& p, const GeometryRotations& rot,
+                                  const BoomCoordinates& q_a, const Mat3& J_TB, double F_rmp,
+                                  Vec3* F_TB_exact) noexcept {
   const Vec3 F_TB = analytical_exact_tip_force_TB(p, rot, q_a, F_rmp);
   if (F_TB_exact != nullptr) {
     *F_TB_exact = F_TB;
   }
   // massless_tip_force_TB(q, loads) = J_c^-T loads, so the loads giving F are J_c^T F.
-  const Vec3 tau_c =
-      nozzle_jacobian_TB(constraint_geometry_of(p.geometry), s.q()).transpose() * F_TB;
+  const Vec3 tau_c = J_TB.transpose() * F_TB;
   JointLoads l;
   l.tau_theta_Nm = tau_c.x();
   l.tau_psi_Nm = tau_c.y();

@@ -266,6 +266,29 @@ Vec3 ConstraintBoom::p_W_nozzle() const {
 }
 
 Vec3 ConstraintBoom::v_W_nozzle() const {
+  std::array<double, 19> key;
+  std::size_t k = 0;
+  auto put_bt = [&](const btVector3& v) {
+    for (int i = 0; i < 3; ++i) key[k++] = v[i];
+  };
+  const btTransform& tel = telescope_->getCenterOfMassTransform();
+  for (int r = 0; r < 3; ++r) {
+    put_bt(tel.getBasis()[r]);
+  }
+  put_bt(tel.getOrigin());
+  put_bt(telescope_->getLinearVelocity());
+  put_bt(telescope_->getAngularVelocity());
+  key[k++] = world_.fixed_dt_s();
+  if (!nozzle_memo_.valid ||
+      std::memcmp(key.data(), nozzle_memo_.key.data(), sizeof(double) * key.size()) != 0) {
+    nozzle_memo_.key = key;
+    nozzle_memo_.value = compute_v_W_nozzle();
+    nozzle_memo_.valid = true;
+  }
+  return nozzle_memo_.value;
+}
+
+Vec3 ConstraintBoom::compute_v_W_nozzle() const {
   const Vec3 r = p_W_nozzle() - to_eigen(telescope_->getCenterOfMassPosition());
   return chord_velocity(to_eigen(telescope_->getLinearVelocity()),
                         to_eigen(telescope_->getAngularVelocity()), r, world_.fixed_dt_s());

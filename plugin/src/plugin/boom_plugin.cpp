@@ -32,6 +32,7 @@
 #include "aar/boom/boom_collision.hpp"
 #include "aar/boom/boom_yaml.hpp"
 #include "aar/boom/constraint_boom.hpp"
+#include "aar/boom/coordinates_memo.hpp"
 #include "aar/boom_pose.hpp"
 #include "aar/bullet_conversions.hpp"
 #include "aar/plugin_api.hpp"
@@ -104,37 +105,6 @@ bool same_bits(const T& a, const T& b) {
   return std::memcmp(&a, &b, sizeof(T)) == 0;
 }
 static_assert(sizeof(aar::boom::JointState) == 6 * sizeof(double), "JointState has no padding");
-
-/// analytical_coordinates of the last two joint states asked for. A latched substep asks for two
-/// states, three times: its start state (the law, pre-tick; the shadow, post-tick) and its end
-/// state (the latch envelope), which is the next substep's start state; so one evaluation per
-/// substep instead of three. A hit returns what the same call on the same bits returned.
-class CoordinatesMemo {
- public:
-  aar::boom::BoomCoordinates operator()(const aar::boom::BoomGeometry& g,
-                                        const aar::boom::GeometryRotations& rot,
-                                        const aar::boom::JointState& s) {
-    for (Entry& e : entries_) {
-      if (e.valid && same_bits(e.in, s)) return e.out;
-    }
-    Entry& e = entries_[next_];
-    next_ = 1 - next_;
-    e.in = s;
-    e.out = aar::boom::analytical_coordinates(g, rot, s);
-    e.valid = true;
-    return e.out;
-  }
-  void clear() { entries_[0].valid = entries_[1].valid = false; }
-
- private:
-  struct Entry {
-    aar::boom::JointState in;
-    aar::boom::BoomCoordinates out;
-    bool valid = false;
-  };
-  Entry entries_[2];
-  int next_ = 0;
-};
 
 /// What the law computed in this substep's pre-tick: the shadow of the same substep evaluates the
 /// analytical model on the same state with the same ramp, so it reuses the exact nozzle force.
@@ -392,9 +362,9 @@ class BoomPlugin final : public aar::PluginInstance, public aar::StepObserver {
       law_memo_.s = s;
       law_memo_.F_rmp = aar::boom::ramp(params_.F_rmpinit, params_.t_rmp, since);
       law_memo_.valid = true;
-      return aar::boom::analytical_joint_loads(params_, rot_, s,
-                                               coordinates_(params_.geometry, rot_, s),
-                                               law_memo_.F_rmp, &law_memo_.F_TB_exact);
+      const aar::boom::AnalyticalPose& pose = coordinates_(params_.geometry, rot_, s);
+      return aar::boom::analytical_joint_loads(params_, rot_, pose.q_a, pose.J_TB, law_memo_.F_rmp,
+                                               &law_memo_.F_TB_exact);
     });
     boom_->set_substep_callback(
         [this](const aar::boom::ConstraintBoomSubstep& s) { on_constraint_substep(s); });
@@ -420,8 +390,10 @@ class BoomPlugin final : public aar::PluginInstance, public aar::StepObserver {
     const bool latched = latch_.phase == LatchPhase::kLatched;
     // 0. Boom strikes in the contacts of this substep (of its start state).
     const bool strike = collision_ && collision_->check(s.t_start_s);
-    // 1. Record this substep: the driving loads (the joint) and the shadow on the same state.
-    ConstraintRecord r;
+    // 1. Record this substep: the driving loads (the joint) and the shadow on the same state
+    //    (written in place: the columns read rec_ only after the substep).
+    ConstraintRecord& r = rec_;
+    r = ConstraintRecord{};
     r.phase = latch_.phase;
     if (latched) {
       const double since = std::max(0.0, s.t_start_s - latch_.t_latched_s);
@@ -430,7 +402,7 @@ class BoomPlugin final : public aar::PluginInstance, public aar::StepObserver {
       // Loads disabled: no joint, the hold controller follows the UARRSI; the shadow is evaluated
       // on the UARRSI's coordinates (what the latched boom would have).
       const aar::boom::JointState q = s.latched ? s.joint : boom_->uarrsi_coordinates();
-      const aar::boom::BoomCoordinates q_a = coordinates_(params_.geometry, rot_, q);
+      const aar::boom::BoomCoordinates& q_a = coordinates_(params_.geometry, rot_, q).q_a;
       const Vec3 F_TB_exact =
           law_memo_.valid && same_bits(law_memo_.s, q) && same_bits(law_memo_.F_rmp, r.F_rmp)
               ? law_memo_.F_TB_exact
@@ -448,10 +420,9 @@ class BoomPlugin final : public aar::PluginInstance, public aar::StepObserver {
       }
       time_latched_s_ += dt;
     } else {
-      r.coordinates = coordinates_(params_.geometry, rot_, s.joint);
+      r.coordinates = coordinates_(params_.geometry, rot_, s.joint).q_a;
     }
     law_memo_.valid = false;  // a law result is for its own substep only
-    rec_ = r;
 
     // 2. The latch state machine at the end of the substep (between substeps, where
     //    ConstraintBoom::latch/disconnect may be called).
@@ -469,9 +440,10 @@ class BoomPlugin final : public aar::PluginInstance, public aar::StepObserver {
     in.t_s = t_end;
     in.nozzle_distance_m = d.norm();
     in.closure_rate_mps = in.nozzle_distance_m > 0.0 ? -d.dot(v) / in.nozzle_distance_m : 0.0;
-    const aar::boom::BoomCoordinates q_env =
+    const aar::boom::BoomCoordinates& q_env =
         coordinates_(params_.geometry, rot_,
-                     boom_->latched() ? boom_->joint_state() : boom_->uarrsi_coordinates());
+                     boom_->latched() ? boom_->joint_state() : boom_->uarrsi_coordinates())
+            .q_a;
     in.elevation_rad = q_env.elevation_rad;
     in.azimuth_rad = q_env.azimuth_rad;
     in.length_m = q_env.length_m;
@@ -560,7 +532,8 @@ class BoomPlugin final : public aar::PluginInstance, public aar::StepObserver {
   aar::boom::JointState nominal_;
   aar::boom::LatchState latch_;
   ConstraintRecord rec_;
-  CoordinatesMemo coordinates_;  ///< analytical_coordinates of the constraint boom's states
+  aar::boom::CoordinatesMemo
+      coordinates_;  ///< analytical_coordinates of the constraint boom's states
   LawMemo law_memo_;
   bool command_pending_ = false;
   std::size_t next_disconnect_ = 0;

@@ -32,8 +32,10 @@ ConstraintBoomGeometry constraint_geometry_of(const BoomGeometry& g) noexcept;
 BoomCoordinates analytical_coordinates(const BoomGeometry& g, const JointState& s) noexcept;
 /// The same with the geometry's rotations worked out already (rot = geometry_rotations(g)): the
 /// same numbers, without their sines and cosines. Likewise every overload below taking `rot`.
+/// J_TB, if given, receives the constraint boom's nozzle Jacobian at s that the mapping works
+/// from, nozzle_jacobian_TB(constraint_geometry_of(g), s.q()) (the same numbers).
 BoomCoordinates analytical_coordinates(const BoomGeometry& g, const GeometryRotations& rot,
-                                       const JointState& s) noexcept;
+                                       const JointState& s, Mat3* J_TB = nullptr) noexcept;
 
 /// Constraint coordinates and rates of the physical boom pose given in analytical coordinates.
 JointState constraint_joint_state(const BoomGeometry& g, const BoomCoordinates& q) noexcept;
@@ -53,6 +55,11 @@ JointLoads analytical_joint_loads(const BoomParams& p, const JointState& s, doub
 /// F_TB_exact, if given, receives the nozzle force it maps (analytical_exact_tip_force_TB).
 JointLoads analytical_joint_loads(const BoomParams& p, const GeometryRotations& rot,
                                   const JointState& s, const BoomCoordinates& q_a, double F_rmp,
+                                  Vec3* F_TB_exact = nullptr) noexcept;
+/// The same with the nozzle Jacobian at s at hand as well,
+/// J_TB = nozzle_jacobian_TB(constraint_geometry_of(p.geometry), s.q()) (the same numbers).
+JointLoads analytical_joint_loads(const BoomParams& p, const GeometryRotations& rot,
+                                  const BoomCoordinates& q_a, const Mat3& J_TB, double F_rmp,
                                   Vec3* F_TB_exact = nullptr) noexcept;
 
 /// The shadow evaluation of one substep: the analytical model on the constraint run's own

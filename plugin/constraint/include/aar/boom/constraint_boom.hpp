@@ -214,6 +214,15 @@ class ConstraintBoom final : public Action, public StepObserver {
     bool valid = false;
   };
   mutable JointStateMemo joint_memo_;
+  /// v_W_nozzle() and everything it was worked out from (the telescope's pose and velocities, the
+  /// substep): the latch envelope and the joint state both ask for it after a substep.
+  struct NozzleVelocityMemo {
+    std::array<double, 19> key{};
+    Vec3 value = Vec3::Zero();
+    bool valid = false;
+  };
+  mutable NozzleVelocityMemo nozzle_memo_;
+  Vec3 compute_v_W_nozzle() const;
 };
 
 }  // namespace aar::boom
