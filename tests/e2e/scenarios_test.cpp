@@ -323,10 +323,11 @@ TEST(Scenarios, SameScenarioSameBytes) {
   EXPECT_EQ(c.summary["output_digits"], "shortest");
   EXPECT_EQ(c.summary["timeseries_digest"], a.summary["timeseries_digest"]);
   EXPECT_NE(c.csv, a.csv);
-  ASSERT_EQ(c.columns["p_W_x_m"].size(), a.columns["p_W_x_m"].size());
-  for (std::size_t i = 0; i < a.columns["p_W_x_m"].size(); ++i) {
-    const double full = c.columns["p_W_x_m"][i];
-    EXPECT_NEAR(a.columns["p_W_x_m"][i], full, 5e-10 * std::abs(full)) << i;  // 10 digits
+  const std::vector<double>& ten = a.columns.at("p_W_x_m");
+  const std::vector<double>& every_bit = c.columns.at("p_W_x_m");
+  ASSERT_EQ(every_bit.size(), ten.size());
+  for (std::size_t i = 0; i < ten.size(); ++i) {
+    EXPECT_NEAR(ten[i], every_bit[i], 5e-10 * std::abs(every_bit[i])) << i;  // 10 digits
   }
 }
 

@@ -116,7 +116,7 @@ TEST(SignificantDouble, WritesTheKnownTextsOfSpecialAndTypicalValues) {
   EXPECT_EQ(ours(1e10, 10), "1e+10");
   EXPECT_EQ(ours(5e-324, 10), "4.940656458e-324");
   EXPECT_EQ(ours(1.7976931348623157e308, 17), "1.7976931348623157e+308");
-  EXPECT_EQ(ours(-1.2345678901234567e-300, 17), "-1.2345678901234567e-300");
+  EXPECT_EQ(ours(-1.2345678901234567e-300, 17), "-1.2345678901234568e-300");  // its 17 digits
 }
 
 TEST(SignificantDouble, MatchesSnprintfForRandomBitPatterns) {
