@@ -25,6 +25,12 @@ if(AAR_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# Our shared libraries call their own exported functions directly instead of through the PLT (and
+# may inline them): nothing interposes them. Measured with callgrind on latched_hold: -2.5 %
+# instructions per substep with the analytical boom, -1.2 % with the constraint boom
+# (docs/performance.md).
+add_compile_options(-fno-semantic-interposition -fno-plt)
+
 find_package(PkgConfig REQUIRED)
 # The double-precision Bullet build. Its headers are SYSTEM so that their warnings are not ours, and
 # BT_USE_DOUBLE_PRECISION reaches every translation unit that sees a Bullet header.
