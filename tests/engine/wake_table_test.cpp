@@ -108,35 +108,28 @@ TEST(WakeTable, RefusesMissingAndNonFiniteValues) {
   t = small_table();
   t.replace(t.find("\n3 -3 1.500000\n"), 15, "\n3 -3 inf\n");
   EXPECT_NE(error_of(t).find("found 'inf', expected a finite number"), std::string::npos);
+  // A number with something stuck to it is not read as its leading part.
+  for (const std::string bad : {"1.5x", "1..5", "1e", "--1", "1-2", "12345678x", "0.123456789y"}) {
+    t = small_table();
+    t.replace(t.find("\n3 -3 1.500000\n"), 15, "\n3 " + bad + " 1.5\n");
+    EXPECT_NE(error_of(t).find("found '" + bad + "', expected a finite number"), std::string::npos)
+        << bad << ": " << error_of(t);
+  }
 }
 
 // The data lines are read on a fast path (exact decimal arithmetic, then std::from_chars) with
 // strtod as the fallback: every value must be the double strtod gives its text, on every path.
 TEST(WakeTable, DataValuesAreTheDoublesStrtodReads) {
-  std::vector<std::string> texts = {"0",
-                                    "-0",
-                                    "0.0",
-                                    "1",
-                                    "-1.5",
-                                    "+2.25",
-                                    "1e22",
-                                    "1e23",
-                                    "-1.478914e-05",
-                                    "9007199254740992",
-                                    "9007199254740993",
-                                    "0.1",
-                                    "1.",
-                                    ".5",
-                                    "3.4028236e38",
-                                    "1e-310",
-                                    "0x1.8p1",
-                                    "1E5",
-                                    "2.5e+3",
-                                    "123456789012345678901234",
-                                    "0.000000000000000000000000001",
-                                    "4.9e-324",
-                                    "1.7976931348623157e308",
-                                    "-0.01303102"};
+  std::vector<std::string> texts = {
+      "0", "-0", "0.0", "1", "-1.5", "+2.25", "1e22", "1e23", "-1.478914e-05", "9007199254740992",
+      "9007199254740993", "0.1", "1.", ".5", "3.4028236e38", "1e-310", "0x1.8p1", "1E5", "2.5e+3",
+      "123456789012345678901234", "0.000000000000000000000000001", "4.9e-324",
+      "1.7976931348623157e308", "-0.01303102",
+      // digit runs around the eight read at once, and past the
+      // 19 the fast path takes
+      "12345678", "123456789", "0.12345678", "-0.123456789012", "99999999.99999999",
+      "1234567890123456", "12345678901234567", "1234567890123456789", "12345678901234567890",
+      "0.0000000000000000001", "1.2345678e-7", "00000000000000000000000001"};
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> mag(-8.0, 8.0);
   char buf[64];
