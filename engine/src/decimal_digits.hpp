@@ -26,6 +26,37 @@ inline int floor_log2_pow10(int k) {
   return (k * 1741647) >> 19;
 }
 
+// A double's bits: sign, the 52 fraction bits and the biased exponent (0 for zero and
+// subnormals, 0x7ff for infinities and NaN).
+struct DoubleBits {
+  bool negative = false;
+  std::uint64_t fraction = 0;
+  int biased_exponent = 0;
+};
+inline DoubleBits double_bits(double v) {
+  std::uint64_t bits;
+  std::memcpy(&bits, &v, sizeof bits);
+  return {(bits >> 63) != 0, bits & ((std::uint64_t{1} << 52) - 1),
+          static_cast<int>((bits >> 52) & 0x7ff)};
+}
+// Zero, infinity or NaN as both formatters write them ("0", "-0", "inf", "-inf", "nan", "-nan")
+// at first; returns one past the end, or nullptr (nothing written) for any other value.
+inline char* write_zero_or_non_finite(char* first, const DoubleBits& b) {
+  if (b.biased_exponent != 0x7ff && (b.biased_exponent != 0 || b.fraction != 0)) {
+    return nullptr;
+  }
+  char* p = first;
+  if (b.negative) {
+    *p++ = '-';
+  }
+  if (b.biased_exponent == 0) {
+    *p = '0';
+    return p + 1;
+  }
+  std::memcpy(p, b.fraction != 0 ? "nan" : "inf", 3);
+  return p + 3;
+}
+
 constexpr std::uint64_t kPow10[] = {1ull,
                                     10ull,
                                     100ull,

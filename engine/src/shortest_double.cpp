@@ -112,23 +112,13 @@ Decimal shortest_decimal(std::uint64_t c, int q, bool irregular) {
 }  // namespace
 
 char* to_chars_shortest(char* first, double v) noexcept {
-  std::uint64_t bits;
-  std::memcpy(&bits, &v, sizeof bits);
-  const bool negative = (bits >> 63) != 0;
-  const std::uint64_t fraction = bits & ((std::uint64_t{1} << 52) - 1);
-  const int biased_exponent = static_cast<int>((bits >> 52) & 0x7ff);
-  if (biased_exponent == 0x7ff || (biased_exponent == 0 && fraction == 0)) {
-    char* p = first;
-    if (negative) {
-      *p++ = '-';
-    }
-    if (biased_exponent == 0) {
-      *p = '0';
-      return p + 1;
-    }
-    std::memcpy(p, fraction != 0 ? "nan" : "inf", 3);
-    return p + 3;
+  const DoubleBits b = double_bits(v);
+  if (char* end = write_zero_or_non_finite(first, b)) {
+    return end;
   }
+  const bool negative = b.negative;
+  const std::uint64_t fraction = b.fraction;
+  const int biased_exponent = b.biased_exponent;
   std::uint64_t c;
   int q;
   if (biased_exponent == 0) {

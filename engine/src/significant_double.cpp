@@ -11,6 +11,8 @@
 namespace aar {
 namespace {
 
+using decimal_detail::double_bits;
+using decimal_detail::DoubleBits;
 using decimal_detail::eight_digit_values;
 using decimal_detail::floor_log10_pow2;
 using decimal_detail::floor_log2_pow10;
@@ -18,6 +20,7 @@ using decimal_detail::kPow10;
 using decimal_detail::store_eight;
 using decimal_detail::u128;
 using decimal_detail::write_pair;
+using decimal_detail::write_zero_or_non_finite;
 using shortest_double_detail::kPow10Inv;
 using shortest_double_detail::kPow10InvMaxK;
 using shortest_double_detail::kPow10InvMinK;
@@ -128,23 +131,13 @@ char* write_with_snprintf(char* first, double v, int digits) {
 
 char* to_chars_significant(char* first, double v, int digits) noexcept {
   assert(digits >= 1 && digits <= 17);
-  std::uint64_t bits;
-  std::memcpy(&bits, &v, sizeof bits);
-  const bool negative = (bits >> 63) != 0;
-  const std::uint64_t fraction = bits & ((std::uint64_t{1} << 52) - 1);
-  const int biased_exponent = static_cast<int>((bits >> 52) & 0x7ff);
-  if (biased_exponent == 0x7ff || (biased_exponent == 0 && fraction == 0)) {
-    char* p = first;
-    if (negative) {
-      *p++ = '-';
-    }
-    if (biased_exponent == 0) {
-      *p = '0';
-      return p + 1;
-    }
-    std::memcpy(p, fraction != 0 ? "nan" : "inf", 3);
-    return p + 3;
+  const DoubleBits b = double_bits(v);
+  if (char* end = write_zero_or_non_finite(first, b)) {
+    return end;
   }
+  const bool negative = b.negative;
+  const std::uint64_t fraction = b.fraction;
+  const int biased_exponent = b.biased_exponent;
   // v = c * 2^q with c in [2^52, 2^53) (subnormals shifted up).
   std::uint64_t c;
   int q;

@@ -30,6 +30,15 @@ RigParams free_boom(TankerMotion motion = TankerMotion::kStatic) {
   return p;
 }
 
+/// A hold command: the pose, at rest.
+JointState hold_at(double theta_rad, double psi_rad, double x_m) {
+  JointState s;
+  s.theta_rad = theta_rad;
+  s.psi_rad = psi_rad;
+  s.x_m = x_m;
+  return s;
+}
+
 /// Nozzle and tube orientation read from the Bullet bodies, in the tanker frame.
 struct BulletBoomPose {
   Vec3 p_TB_nozzle;
@@ -94,11 +103,7 @@ TEST(ConstraintBoom, HoldCommandsMoveTheNozzleAsTheConventionSays) {
 
 TEST(ConstraintBoom, GimbalIsPitchOuterOnATurningTanker) {
   ConstraintRig rig(free_boom(TankerMotion::kTurn));
-  JointState cmd;
-  cmd.theta_rad = 0.3;
-  cmd.psi_rad = 0.4;
-  cmd.x_m = 1.0;
-  rig.boom().set_command(cmd);
+  rig.boom().set_command(hold_at(0.3, 0.4, 1.0));
   double max_residual = 0.0;
   rig.on_substep = [&](const ConstraintBoomSubstep& s) {
     max_residual = std::max(max_residual, std::abs(s.gimbal_residual));
@@ -119,11 +124,7 @@ TEST(ConstraintBoom, GimbalIsPitchOuterOnATurningTanker) {
 
 TEST(ConstraintBoom, RatesAreTheDerivativesOfTheCoordinates) {
   ConstraintRig rig(free_boom(TankerMotion::kTurn));
-  JointState cmd;
-  cmd.theta_rad = 0.2;
-  cmd.psi_rad = -0.2;
-  cmd.x_m = 1.0;
-  rig.boom().set_command(cmd);
+  rig.boom().set_command(hold_at(0.2, -0.2, 1.0));
   std::vector<JointState> states;
   rig.on_substep = [&](const ConstraintBoomSubstep& s) { states.push_back(s.joint); };
   rig.run(2.0);
@@ -239,11 +240,7 @@ TEST(ConstraintBoom, LatchAndDisconnectWithoutASpike) {
 // memo that missed one of them would return the old value.
 TEST(ConstraintBoom, NozzleVelocityFollowsEveryInputOfTheTelescope) {
   ConstraintRig rig(free_boom(TankerMotion::kTurn));
-  JointState cmd;
-  cmd.theta_rad = 0.1;
-  cmd.psi_rad = -0.1;
-  cmd.x_m = 1.5;
-  rig.boom().set_command(cmd);
+  rig.boom().set_command(hold_at(0.1, -0.1, 1.5));
   rig.run(0.5);  // moving relative to a turning tanker: every velocity component non-zero
   ConstraintBoom& b = rig.boom();
   btRigidBody& tel = b.telescope_body();
