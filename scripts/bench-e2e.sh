@@ -1,11 +1,15 @@
 #!/usr/bin/env bash
-# End-to-end timing: runs a scenario N times (default 5) with per-substep timing and prints the
-# medians of wall time, real-time factor, microseconds per substep (median and 99th percentile),
-# start-up, output cost and peak memory, as a table and as JSON (one line per boom model).
+# End-to-end timing: runs a scenario N times (default 5) as a user runs it and N times with
+# per-substep timing (--timing), alternately, and prints the medians of wall time, real-time
+# factor, start-up, output cost and peak memory (from the plain runs: the per-substep clock costs
+# about 2.5 % of the wall time) and of the microseconds per substep, median and 99th percentile
+# (from the timed runs), as a table and as JSON (one line per boom model).
 # Usage: scripts/bench-e2e.sh [SCENARIO] [N] [--both] [extra boomsim run arguments]
 #   --both   run the scenario with --boom analytical and with --boom constraint (the issue's pair)
 # e.g.     scripts/bench-e2e.sh scenarios/latched_hold.yaml 5 --both
 #          scripts/bench-e2e.sh scenarios/latched_hold.yaml 3 --boom constraint --set simulation.duration_s=60
+# BENCH_CPU=N pins every run to CPU N (taskset): on a shared virtual machine one core can be much
+# slower than the other for a while, which shows as two clusters of wall times.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scenario="${1:-scenarios/latched_hold.yaml}"
@@ -22,11 +26,17 @@ bin=${BOOMSIM:-./build/boomsim}
 [ -n "${BOOMSIM:-}" ] || scripts/build.sh release >/dev/null
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
+pin=()
+if [ -n "${BENCH_CPU:-}" ]; then
+  pin=(taskset -c "$BENCH_CPU")
+fi
 for m in "${models[@]}"; do
   boom=()
   [ -n "$m" ] && boom=(--boom "$m")
   for i in $(seq 1 "$n"); do
-    "$bin" run "$scenario" --quiet --timing --out "$tmp/${m:-default}/run$i" "${boom[@]}" "$@"
+    "${pin[@]}" "$bin" run "$scenario" --quiet --out "$tmp/${m:-default}/run$i" "${boom[@]}" "$@"
+    "${pin[@]}" "$bin" run "$scenario" --quiet --timing --out "$tmp/${m:-default}/timed$i" \
+      "${boom[@]}" "$@"
   done
 done
 python3 - "$tmp" "$n" "${models[@]}" <<'PY'
@@ -38,7 +48,8 @@ results = []
 for m in models:
     d = os.path.join(tmp, m or "default")
     runs = [json.load(open(f"{d}/run{i}/summary.json")) for i in range(1, n + 1)]
-    med = lambda k: statistics.median(r[k] for r in runs)
+    timed = [json.load(open(f"{d}/timed{i}/summary.json")) for i in range(1, n + 1)]
+    med = lambda k: statistics.median(r[k] for r in (timed if k.startswith("substep_") else runs))
     out = {"scenario": runs[0]["scenario"], "boom_model": runs[0].get("boom_model"),
            "runs": n, "sim_time_s": runs[0]["sim_time_s"], "steps": runs[0]["steps"],
            "wall_time_s": med("wall_time_s"), "real_time_factor": med("real_time_factor"),

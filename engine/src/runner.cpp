@@ -58,6 +58,10 @@ class Recorder final : public StepObserver {
 // observers).
 class SubstepTimer final : public StepObserver {
  public:
+  /// Room for `substeps` durations, so that no reallocation lands inside a timed substep.
+  void reserve(std::int64_t substeps) {
+    durations_us_.reserve(static_cast<std::size_t>(std::max<std::int64_t>(0, substeps)));
+  }
   void start() { last_ = Clock::now(); }
   void after_substep(const SubstepContext&) override {
     const auto now = Clock::now();
@@ -139,13 +143,14 @@ RunResult run_scenario(const ScenarioSpec& spec, const RunOptions& options) {
   World& world = sim.world();
   Recorder recorder(&sim.series(), spec.simulation.physics_rate_hz, spec.simulation.output_rate_hz);
   world.add_observer(&recorder);
+  const std::int64_t total =
+      substeps_for(spec.simulation.duration_s, spec.simulation.physics_rate_hz);
   SubstepTimer timer;
   if (options.time_substeps) {
+    timer.reserve(total);
     world.add_observer(&timer);
   }
 
-  const std::int64_t total =
-      substeps_for(spec.simulation.duration_s, spec.simulation.physics_rate_hz);
   const bool progress = !options.quiet && isatty(fileno(stderr));
   const auto t0 = Clock::now();
   auto last_print = t0;
