@@ -153,7 +153,8 @@ void TimeSeries::finish_stream() {
   }
 }
 
-char* TimeSeries::write_number(char* p, double v, int digits, LastText* last) {
+[[gnu::always_inline]] inline char* TimeSeries::write_number(char* p, double v, int digits,
+                                                             LastText* last) {
   static_assert(sizeof(last->text) >= kShortestDoubleMaxChars, "room for any number");
   std::uint64_t bits;
   std::memcpy(&bits, &v, sizeof bits);
