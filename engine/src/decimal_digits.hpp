@@ -94,6 +94,20 @@ inline void write_pair(char* p, std::uint32_t two_digits) {
   std::memcpy(p, kDigitPairs + 2 * two_digits, 2);
 }
 
+// The exponent of scientific notation as printf's %e and std::to_chars write it: 'e', its sign
+// and at least two digits (e-07, e+23, e-308). Returns one past the end.
+inline char* write_exponent(char* p, int x) {
+  *p++ = 'e';
+  *p++ = x < 0 ? '-' : '+';
+  auto ax = static_cast<unsigned>(x < 0 ? -x : x);
+  if (ax >= 100) {
+    *p++ = static_cast<char>('0' + ax / 100);
+    ax %= 100;
+  }
+  write_pair(p, ax);
+  return p + 2;
+}
+
 // The eight decimal digits of x < 10^8 (leading zeros included) as the values 0-9 in the bytes of
 // a word, the first digit in the lowest byte, all at once: the two halves of four digits in 32-bit
 // lanes, split into pairs in 16-bit lanes, then into digits in bytes. No lane overflows: 9999 *

@@ -116,17 +116,14 @@ char* to_chars_shortest(char* first, double v) noexcept {
   if (char* end = write_zero_or_non_finite(first, b)) {
     return end;
   }
-  const bool negative = b.negative;
-  const std::uint64_t fraction = b.fraction;
-  const int biased_exponent = b.biased_exponent;
   std::uint64_t c;
   int q;
-  if (biased_exponent == 0) {
-    c = fraction;
+  if (b.biased_exponent == 0) {
+    c = b.fraction;
     q = -1074;
   } else {
-    c = fraction | (std::uint64_t{1} << 52);
-    q = biased_exponent - 1075;
+    c = b.fraction | (std::uint64_t{1} << 52);
+    q = b.biased_exponent - 1075;
   }
 
   Decimal dec;
@@ -136,7 +133,7 @@ char* to_chars_shortest(char* first, double v) noexcept {
     dec = {c >> -q, 0};
     strip_trailing_zeros(&dec.d, &dec.exponent);  // below 2^53 < 10^16: at most 15 zeros
   } else {
-    dec = shortest_decimal(c, q, fraction == 0 && biased_exponent > 1);
+    dec = shortest_decimal(c, q, b.fraction == 0 && b.biased_exponent > 1);
   }
 
   // The text is put together in a scratch buffer, where fixed-size writes may run past its end,
@@ -144,7 +141,7 @@ char* to_chars_shortest(char* first, double v) noexcept {
   char buf[64];
   char* p = buf;
   *p = '-';
-  p += negative ? 1 : 0;
+  p += b.negative ? 1 : 0;
   const int n = digit_count(dec.d);
   const int x = dec.exponent + n - 1;  // scientific exponent: d.ddd * 10^x
   const int exponent_digits = (x >= 100 || x <= -100) ? 3 : 2;
@@ -176,21 +173,7 @@ char* to_chars_shortest(char* first, double v) noexcept {
     p[0] = p[1];
     p[1] = '.';
     p += n > 1 ? n + 1 : 1;
-    *p++ = 'e';
-    unsigned ax;
-    if (x < 0) {
-      *p++ = '-';
-      ax = static_cast<unsigned>(-x);
-    } else {
-      *p++ = '+';
-      ax = static_cast<unsigned>(x);
-    }
-    if (ax >= 100) {
-      *p++ = static_cast<char>('0' + ax / 100);
-      ax %= 100;
-    }
-    write_pair(p, ax);
-    p += 2;
+    p = write_exponent(p, x);
   }
   std::memcpy(first, buf, kShortestDoubleMaxChars);
   return first + (p - buf);

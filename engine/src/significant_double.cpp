@@ -19,6 +19,7 @@ using decimal_detail::floor_log2_pow10;
 using decimal_detail::kPow10;
 using decimal_detail::store_eight;
 using decimal_detail::u128;
+using decimal_detail::write_exponent;
 using decimal_detail::write_pair;
 using decimal_detail::write_zero_or_non_finite;
 using shortest_double_detail::kPow10Inv;
@@ -135,19 +136,16 @@ char* to_chars_significant(char* first, double v, int digits) noexcept {
   if (char* end = write_zero_or_non_finite(first, b)) {
     return end;
   }
-  const bool negative = b.negative;
-  const std::uint64_t fraction = b.fraction;
-  const int biased_exponent = b.biased_exponent;
   // v = c * 2^q with c in [2^52, 2^53) (subnormals shifted up).
   std::uint64_t c;
   int q;
-  if (biased_exponent == 0) {
-    const int shift = __builtin_clzll(fraction) - 11;
-    c = fraction << shift;
+  if (b.biased_exponent == 0) {
+    const int shift = __builtin_clzll(b.fraction) - 11;
+    c = b.fraction << shift;
     q = -1074 - shift;
   } else {
-    c = fraction | (std::uint64_t{1} << 52);
-    q = biased_exponent - 1075;
+    c = b.fraction | (std::uint64_t{1} << 52);
+    q = b.biased_exponent - 1075;
   }
 
   // 10^e10 <= v < 10^(e10 + 2): scaled by 10^-k, `digits` or one more integer digits.
@@ -228,28 +226,14 @@ char* to_chars_significant(char* first, double v, int digits) noexcept {
   char buf[64];
   char* p = buf;
   *p = '-';
-  p += negative ? 1 : 0;
+  p += b.negative ? 1 : 0;
   if (x10 < -4 || x10 >= digits) {
     // Scientific: d[.ddd]e±XX[X]
     p[0] = s[0];
     p[1] = '.';
     std::memcpy(p + 2, s + 1, 16);
     p += n > 1 ? n + 1 : 1;
-    *p++ = 'e';
-    unsigned ax;
-    if (x10 < 0) {
-      *p++ = '-';
-      ax = static_cast<unsigned>(-x10);
-    } else {
-      *p++ = '+';
-      ax = static_cast<unsigned>(x10);
-    }
-    if (ax >= 100) {
-      *p++ = static_cast<char>('0' + ax / 100);
-      ax %= 100;
-    }
-    write_pair(p, ax);
-    p += 2;
+    p = write_exponent(p, x10);
   } else if (x10 >= 0) {
     std::memcpy(p, s, 17);
     if (n <= x10 + 1) {

@@ -31,6 +31,13 @@ std::uint64_t digest_add(std::uint64_t h, const std::string& text) {
   return digest_add(h, 0x100);  // the end of the text: "ab","c" differs from "a","bc"
 }
 
+// A number's 64 bits into the digest.
+std::uint64_t digest_number(std::uint64_t h, double v) {
+  std::uint64_t bits;
+  std::memcpy(&bits, &v, sizeof bits);
+  return digest_add(h, bits);
+}
+
 // format_double at p (room for kShortestDoubleMaxChars bytes, all of which may be written), with
 // `digits` significant digits (0: shortest); returns one past the end. Zero, infinities and NaN
 // share one test.
@@ -193,9 +200,7 @@ void TimeSeries::sample() {
       } else {
         const double v = col.numeric();
         update(col.stats, v);
-        std::uint64_t bits;
-        std::memcpy(&bits, &v, sizeof bits);
-        h = digest_add(h, bits);
+        h = digest_number(h, v);
         p = write_number(p, v, digits, &col.last);
       }
       *p++ = ',';
@@ -218,9 +223,7 @@ void TimeSeries::sample() {
       } else {
         const double v = col.numeric();
         update(col.stats, v);
-        std::uint64_t bits;
-        std::memcpy(&bits, &v, sizeof bits);
-        h = digest_add(h, bits);
+        h = digest_number(h, v);
         numeric_[c].push_back(v);
       }
     }
