@@ -15,114 +15,9 @@
 
 #include "aar/bullet_conversions.hpp"
 #include "aar/mlcp_solver.hpp"
+#include "lean_dynamics_world.hpp"
 
 namespace aar {
-namespace {
-
-// Bullet's broadphase pairs two proxies only if each one's group meets the other's mask (or a
-// custom overlap filter says so). A body added with collides = false has mask 0: it can never be
-// in a pair, so its AABB, its predicted transform and the pair search are never used. Bullet
-// still computes them every substep (updateAabbs alone cost 3.5 k instructions per substep with
-// the constraint boom's bodies). This world skips that work for such bodies and does everything
-// else exactly as btDiscreteDynamicsWorld; bodies that can collide take Bullet's own path.
-class LeanDynamicsWorld final : public btDiscreteDynamicsWorld {
- public:
-  using btDiscreteDynamicsWorld::btDiscreteDynamicsWorld;
-
-  void updateAabbs() override {
-    const bool filtered = has_filter_callback();
-    for (int i = 0; i < m_collisionObjects.size(); ++i) {
-      btCollisionObject* o = m_collisionObjects[i];
-      if ((m_forceUpdateAllAabbs || o->isActive()) && (filtered || !skippable(o))) {
-        updateSingleAabb(o);
-      }
-    }
-  }
-
-  void performDiscreteCollisionDetection() override {
-    // With fewer than two objects that may pair and no pair left over, the pair search and the
-    // dispatch can find nothing.
-    if (!has_filter_callback() &&
-        getBroadphase()->getOverlappingPairCache()->getNumOverlappingPairs() == 0) {
-      int may_pair = 0;
-      for (int i = 0; i < m_collisionObjects.size() && may_pair < 2; ++i) {
-        may_pair += never_pairs(m_collisionObjects[i]) ? 0 : 1;
-      }
-      if (may_pair < 2) {
-        updateAabbs();
-        return;
-      }
-    }
-    btDiscreteDynamicsWorld::performDiscreteCollisionDetection();
-  }
-
- protected:
-  void predictUnconstraintMotion(btScalar dt) override {
-    // Bullet predicts the transform into the interpolation transform only for the AABB of
-    // continuous collision detection; integrateTransforms overwrites it (proceedToTransform) for
-    // every active dynamic body. Damping is applied as Bullet does.
-    const bool filtered = has_filter_callback();
-    for (int i = 0; i < m_nonStaticRigidBodies.size(); ++i) {
-      btRigidBody* body = m_nonStaticRigidBodies[i];
-      if (!body->isStaticOrKinematicObject()) {
-        // Bullet's damping multiplies the velocities by pow(1 - d, dt) (two pow calls, 0.2 k
-        // instructions a substep), which is exactly 1 for d = 0; its extra "additional damping"
-        // has no getter, so only a body built by aar::RigidBody (which never sets it) skips.
-        if (!(body->getLinearDamping() == 0.0 && body->getAngularDamping() == 0.0 &&
-              built_undamped(body))) {
-          body->applyDamping(dt);
-        }
-        if (filtered || !skippable(body)) {
-          body->predictIntegratedTransform(dt, body->getInterpolationWorldTransform());
-        }
-      }
-    }
-  }
-
-  // A body of an aar::RigidBody (its construction info leaves m_additionalDamping false).
- public:
-  void mark_built_undamped(const btRigidBody* b) { built_undamped_.push_back(b); }
-
- protected:
-  void createPredictiveContacts(btScalar dt) override {
-    // Bullet predicts every body's motion here and uses it only for a body with a CCD motion
-    // threshold (0 by default): the others only get their hit fraction reset.
-    releasePredictiveContacts();
-    for (int i = 0; i < m_nonStaticRigidBodies.size(); ++i) {
-      btRigidBody* body = m_nonStaticRigidBodies[i];
-      if (getDispatchInfo().m_useContinuous && body->getCcdSquareMotionThreshold() != 0) {
-        createPredictiveContactsInternal(&body, 1, dt);
-      } else {
-        body->setHitFraction(1);
-      }
-    }
-  }
-
- private:
-  bool built_undamped(const btRigidBody* b) const {
-    return std::find(built_undamped_.begin(), built_undamped_.end(), b) != built_undamped_.end();
-  }
-  std::vector<const btRigidBody*> built_undamped_;
-
-  bool has_filter_callback() {
-    return getBroadphase()->getOverlappingPairCache()->getOverlapFilterCallback() != nullptr;
-  }
-  static bool never_pairs(const btCollisionObject* o) {
-    const btBroadphaseProxy* h = o->getBroadphaseHandle();
-    return h != nullptr && h->m_collisionFilterMask == 0;
-  }
-  // A body whose AABB and predicted transform no one reads. Bullet's AABB update would also take
-  // a body out of the simulation (DISABLE_SIMULATION) when its AABB overflows (an absurd or
-  // non-finite state), but never one with DISABLE_DEACTIVATION (setActivationState keeps that
-  // state), which is what aar::RigidBody sets: any other body keeps Bullet's path.
-  static bool skippable(const btCollisionObject* o) {
-    return never_pairs(o) && o->getActivationState() == DISABLE_DEACTIVATION &&
-           btRigidBody::upcast(o) != nullptr;
-  }
-};
-
-}  // namespace
-
 std::unique_ptr<btCollisionConfiguration> small_collision_configuration() {
   btDefaultCollisionConstructionInfo cci;
   cci.m_defaultMaxPersistentManifoldPoolSize = 64;
@@ -190,6 +85,15 @@ RigidBody& World::add_body(std::unique_ptr<RigidBody> body, bool collides) {
   }
   bodies_.push_back(std::move(body));
   return *bodies_.back();
+}
+
+std::int64_t World::island_reuses() const {
+  const auto* lean = dynamic_cast<const LeanDynamicsWorld*>(world_.get());
+  return lean ? lean->island_reuses() : 0;
+}
+std::int64_t World::bodies_only_solves() const {
+  const auto* lean = dynamic_cast<const LeanDynamicsWorld*>(world_.get());
+  return lean ? lean->bodies_only_solves() : 0;
 }
 
 void World::add_action(Action* action) {

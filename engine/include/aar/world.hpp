@@ -73,6 +73,13 @@ class World {
 
   btDiscreteDynamicsWorld& bullet() { return *world_; }
 
+  /// How often the world took its shortcuts through Bullet's step (both give Bullet's own result,
+  /// bit for bit; engine/src/lean_dynamics_world.hpp): substeps that reused the simulation islands
+  /// of the substep before, and island solves that had no joint or contact, so that the solver's
+  /// work was the bodies' velocity update alone. Zero for the multibody world.
+  std::int64_t island_reuses() const;
+  std::int64_t bodies_only_solves() const;
+
  private:
   static void pre_tick_trampoline(btDynamicsWorld* w, double dt);
   static void post_tick_trampoline(btDynamicsWorld* w, double dt);
