@@ -37,28 +37,6 @@ class LeanDynamicsWorld::RecordingSolver final : public btConstraintSolver {
   std::vector<SolveCall>* calls_;
 };
 
-bool LeanDynamicsWorld::Structure::operator==(const Structure& o) const {
-  if (solver != o.solver || minimum_solver_batch_size != o.minimum_solver_batch_size ||
-      split_islands != o.split_islands || objects.size() != o.objects.size() ||
-      joints.size() != o.joints.size()) {
-    return false;
-  }
-  for (std::size_t i = 0; i < objects.size(); ++i) {
-    const Object& a = objects[i];
-    const Object& b = o.objects[i];
-    if (a.object != b.object || a.static_or_kinematic != b.static_or_kinematic ||
-        a.activation_state != b.activation_state) {
-      return false;
-    }
-  }
-  for (std::size_t i = 0; i < joints.size(); ++i) {
-    if (joints[i].joint != o.joints[i].joint || joints[i].enabled != o.joints[i].enabled) {
-      return false;
-    }
-  }
-  return true;
-}
-
 void LeanDynamicsWorld::updateAabbs() {
   const bool filtered = has_filter_callback();
   for (int i = 0; i < m_collisionObjects.size(); ++i) {
@@ -122,42 +100,64 @@ void LeanDynamicsWorld::createPredictiveContacts(btScalar dt) {
   }
 }
 
-bool LeanDynamicsWorld::islands_reusable() {
+bool LeanDynamicsWorld::contact_free() {
   // A contact manifold (even an empty one), an overlapping pair or a predictive contact can join
   // islands or wake bodies: with any of them the pass is Bullet's.
-  if (getDispatcher()->getNumManifolds() != 0 || m_predictiveManifolds.size() != 0 ||
-      getBroadphase()->getOverlappingPairCache()->getNumOverlappingPairs() != 0) {
+  return getDispatcher()->getNumManifolds() == 0 && m_predictiveManifolds.size() == 0 &&
+         getBroadphase()->getOverlappingPairCache()->getNumOverlappingPairs() == 0;
+}
+
+bool LeanDynamicsWorld::capture_structure() {
+  Structure& s = structure_;
+  s.objects.clear();
+  bool awake = true;
+  for (int i = 0; i < m_collisionObjects.size(); ++i) {
+    const btCollisionObject* o = m_collisionObjects[i];
+    const bool fixed = o->isStaticOrKinematicObject();
+    s.objects.push_back({o, fixed, o->getActivationState()});
+    // A dynamic body that may sleep changes activation states in the pass (and may be left out
+    // of the solve): only bodies awake for good are reused.
+    awake = awake && (fixed || o->getActivationState() == DISABLE_DEACTIVATION);
+  }
+  s.joints.clear();
+  for (int i = 0; i < m_constraints.size(); ++i) {
+    s.joints.push_back({m_constraints[i], m_constraints[i]->isEnabled()});
+  }
+  s.solver = m_constraintSolver;
+  s.minimum_solver_batch_size = m_solverInfo.m_minimumSolverBatchSize;
+  s.split_islands = m_islandManager->getSplitIslands();
+  return awake;
+}
+
+bool LeanDynamicsWorld::structure_unchanged() const {
+  // Compared in place, every substep: no copy of the structure is made.
+  const Structure& s = structure_;
+  if (s.solver != m_constraintSolver ||
+      s.minimum_solver_batch_size != m_solverInfo.m_minimumSolverBatchSize ||
+      s.split_islands != m_islandManager->getSplitIslands() ||
+      s.objects.size() != static_cast<std::size_t>(m_collisionObjects.size()) ||
+      s.joints.size() != static_cast<std::size_t>(m_constraints.size())) {
     return false;
   }
-  capture_structure(&scratch_);
-  // A dynamic body that may sleep changes activation states in the pass (and may be left out of
-  // the solve): only bodies awake for good are reused.
-  for (const Structure::Object& o : scratch_.objects) {
-    if (!o.static_or_kinematic && o.activation_state != DISABLE_DEACTIVATION) {
+  for (std::size_t i = 0; i < s.objects.size(); ++i) {
+    const btCollisionObject* o = m_collisionObjects[static_cast<int>(i)];
+    const Structure::Object& was = s.objects[i];
+    if (o != was.object || o->isStaticOrKinematicObject() != was.static_or_kinematic ||
+        o->getActivationState() != was.activation_state) {
+      return false;
+    }
+  }
+  for (std::size_t i = 0; i < s.joints.size(); ++i) {
+    const btTypedConstraint* c = m_constraints[static_cast<int>(i)];
+    if (c != s.joints[i].joint || c->isEnabled() != s.joints[i].enabled) {
       return false;
     }
   }
   return true;
 }
 
-void LeanDynamicsWorld::capture_structure(Structure* s) const {
-  s->objects.clear();
-  for (int i = 0; i < m_collisionObjects.size(); ++i) {
-    const btCollisionObject* o = m_collisionObjects[i];
-    s->objects.push_back({o, o->isStaticOrKinematicObject(), o->getActivationState()});
-  }
-  s->joints.clear();
-  for (int i = 0; i < m_constraints.size(); ++i) {
-    s->joints.push_back({m_constraints[i], m_constraints[i]->isEnabled()});
-  }
-  s->solver = m_constraintSolver;
-  s->minimum_solver_batch_size = m_solverInfo.m_minimumSolverBatchSize;
-  s->split_islands = m_islandManager->getSplitIslands();
-}
-
 void LeanDynamicsWorld::calculateSimulationIslands() {
-  // islands_reusable() fills scratch_ with this substep's structure.
-  reuse_islands_ = have_pass_ && islands_reusable() && scratch_ == structure_;
+  reuse_islands_ = have_pass_ && contact_free() && structure_unchanged();
   if (!reuse_islands_) {
     btDiscreteDynamicsWorld::calculateSimulationIslands();
     return;
@@ -174,14 +174,13 @@ void LeanDynamicsWorld::calculateSimulationIslands() {
 
 void LeanDynamicsWorld::solveConstraints(btContactSolverInfo& solver_info) {
   if (!reuse_islands_) {
-    // Bullet's own pass. If the next substep may reuse it, record what it hands the solver: the
-    // structure is this substep's (islands_reusable() left it in scratch_ if it could be reused).
-    have_pass_ = islands_reusable();
+    // Bullet's own pass, recorded (with the structure it is worked out from) if the next substep
+    // may reuse it.
+    have_pass_ = contact_free() && capture_structure();
     if (!have_pass_) {
       btDiscreteDynamicsWorld::solveConstraints(solver_info);
       return;
     }
-    std::swap(structure_, scratch_);
     calls_.clear();
     btConstraintSolver* solver = m_constraintSolver;
     // Bullet's sequential-impulse solvers (and the MLCP ones derived from them); any other solver

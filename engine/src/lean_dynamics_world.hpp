@@ -70,7 +70,6 @@ class LeanDynamicsWorld final : public btDiscreteDynamicsWorld {
     const btConstraintSolver* solver = nullptr;
     int minimum_solver_batch_size = 0;
     bool split_islands = false;
-    bool operator==(const Structure& o) const;
   };
   class RecordingSolver;
 
@@ -79,10 +78,12 @@ class LeanDynamicsWorld final : public btDiscreteDynamicsWorld {
   static bool never_pairs(const btCollisionObject* o);
   static bool skippable(const btCollisionObject* o);
 
-  // Whether this substep's islands can be those of the last pass: no contact or pair, every
-  // dynamic body awake for good, and the structure the pass was worked out from.
-  bool islands_reusable();
-  void capture_structure(Structure* s) const;
+  // No contact manifold, overlapping pair or predictive contact.
+  bool contact_free();
+  // Keeps the world's structure in structure_; whether every dynamic body is awake for good.
+  bool capture_structure();
+  // Whether the world's structure is still structure_.
+  bool structure_unchanged() const;
   // The velocity update of Bullet's sequential-impulse solvers for an island without joints or
   // contacts, body by body as its convertBodies and writeBackBodies do it.
   void solve_bodies_only(const SolveCall& call, const btContactSolverInfo& info);
@@ -94,7 +95,6 @@ class LeanDynamicsWorld final : public btDiscreteDynamicsWorld {
   bool sequential_impulse_ = false;  // structure_.solver is one of Bullet's sequential-impulse kind
   std::vector<SolveCall> calls_;
   Structure structure_;
-  Structure scratch_;  // this substep's structure, compared with structure_
   std::int64_t island_reuses_ = 0;
   std::int64_t bodies_only_solves_ = 0;
 };
