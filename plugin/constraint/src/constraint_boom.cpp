@@ -1,9 +1,7 @@
 #include "aar/boom/constraint_boom.hpp"
 
 #include <BulletCollision/CollisionShapes/btSphereShape.h>
-#include <BulletDynamics/ConstraintSolver/btGeneric6DofSpring2Constraint.h>
 #include <BulletDynamics/ConstraintSolver/btPoint2PointConstraint.h>
-#include <BulletDynamics/ConstraintSolver/btSliderConstraint.h>
 #include <BulletDynamics/Dynamics/btDiscreteDynamicsWorld.h>
 #include <BulletDynamics/Dynamics/btRigidBody.h>
 
@@ -13,6 +11,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "aar/boom/boom_joints.hpp"
 #include "aar/bullet_conversions.hpp"
 
 namespace aar::boom {
@@ -84,23 +83,6 @@ Vec3 chord_velocity(const Vec3& v_cg, const Vec3& w, const Vec3& r_W, double h) 
   return v_cg + (r_W - back * r_W) / h;
 }
 
-/// The spherical joint at the UARRSI: a btPoint2PointConstraint whose buildJacobian does
-/// nothing. btSequentialImpulseConstraintSolver calls buildJacobian on every constraint every
-/// substep; the point joint's fills three btJacobianEntry rows (m_jac) that only Bullet's
-/// obsolete solve path reads, and zeroes the applied impulse, which the solver zeroes again right
-/// after the call. With that path off (m_useSolveConstraintObsolete false, checked) the rows the
-/// solver uses come from getInfo1/getInfo2 as before: the same joint, 0.7k instructions less.
-class LatchJoint final : public btPoint2PointConstraint {
- public:
-  LatchJoint(btRigidBody& a, btRigidBody& b, const btVector3& pivot_A, const btVector3& pivot_B)
-      : btPoint2PointConstraint(a, b, pivot_A, pivot_B) {
-    if (m_useSolveConstraintObsolete) {
-      throw std::logic_error("LatchJoint: Bullet's obsolete point-joint solve is on");
-    }
-  }
-  void buildJacobian() override {}
-};
-
 }  // namespace
 
 ConstraintBoom::ConstraintBoom(World& world, const ConstraintBoomParams& params, TankerPath tanker,
@@ -158,34 +140,16 @@ ConstraintBoom::ConstraintBoom(World& world, const ConstraintBoomParams& params,
   bw.addRigidBody(tube_.get(), btBroadphaseProxy::DefaultFilter, 0);
   bw.addRigidBody(telescope_.get(), btBroadphaseProxy::DefaultFilter, 0);
 
-  // Gimbal. Bullet's RO_XYZ decomposes the relative rotation as Rz * Ry * Rx (z outermost), so the
-  // constraint frame's z is the pitch axis (y_TB, tanker-fixed), y the yaw axis and x the boom axis
-  // (roll, locked). In TB: c_x = aft (-x_TB), c_y = down (z_TB), c_z = y_TB. In BM the same frame
-  // is Rz(pi)^T of that (see constraint_geometry.hpp), constant over the motion.
-  Mat3 R_TB_C;
-  R_TB_C.col(0) = Vec3(-1, 0, 0);
-  R_TB_C.col(1) = Vec3(0, 0, 1);
-  R_TB_C.col(2) = Vec3(0, 1, 0);
-  const Mat3 R_BM_C = Vec3(-1, -1, 1).asDiagonal() * R_TB_C;
-  const btTransform frame_tanker = to_bt_transform(R_TB_C, g.p_TB_pivot_m);
-  const btTransform frame_tube = to_bt_transform(R_BM_C, Vec3(-0.5 * bp.tube_length_m, 0, 0));
-  gimbal_ = std::make_unique<btGeneric6DofSpring2Constraint>(*tanker_, *tube_, frame_tanker,
-                                                             frame_tube, RO_XYZ);
-  gimbal_->setLinearLowerLimit(btVector3(0, 0, 0));
-  gimbal_->setLinearUpperLimit(btVector3(0, 0, 0));
-  gimbal_->setAngularLowerLimit(btVector3(0, 1, 1));  // lower > upper: free (y yaw, z pitch)
-  gimbal_->setAngularUpperLimit(btVector3(0, -1, -1));
+  // Gimbal: the tube's end at the pivot, the pitch axis y_TB fixed in the tanker orthogonal to the
+  // yaw axis z_BM fixed in the tube (boom_joints.hpp).
+  gimbal_ = std::make_unique<GimbalJoint>(*tanker_, *tube_, to_bt(g.p_TB_pivot_m),
+                                          btVector3(-0.5 * bp.tube_length_m, 0, 0),
+                                          btVector3(0, 1, 0), btVector3(0, 0, 1));
   bw.addConstraint(gimbal_.get(), true);
 
-  // Telescope: slides along x of both body frames (BM at each CG); rotation about x locked.
-  btTransform id;
-  id.setIdentity();
-  slider_ = std::make_unique<btSliderConstraint>(*tube_, *telescope_, id, id, true);
-  slider_->setLowerLinLimit(1.0);  // lower > upper: free
-  slider_->setUpperLinLimit(-1.0);
-  slider_->setLowerAngLimit(0.0);
-  slider_->setUpperAngLimit(0.0);
-  bw.addConstraint(slider_.get(), true);
+  // Telescope: slides along x of the tube (BM at each CG), no rotation relative to it.
+  telescope_joint_ = std::make_unique<TelescopeJoint>(*tube_, *telescope_);
+  bw.addConstraint(telescope_joint_.get(), true);
 
   feedback_ = std::make_unique<btJointFeedback>();
   world_.add_action(this);
@@ -199,7 +163,7 @@ ConstraintBoom::~ConstraintBoom() {
   if (p2p_) {
     bw.removeConstraint(p2p_.get());
   }
-  bw.removeConstraint(slider_.get());
+  bw.removeConstraint(telescope_joint_.get());
   bw.removeConstraint(gimbal_.get());
   bw.removeRigidBody(telescope_.get());
   bw.removeRigidBody(tube_.get());

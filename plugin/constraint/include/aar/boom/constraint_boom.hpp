@@ -1,9 +1,10 @@
 #pragma once
 /// @file constraint_boom.hpp
 /// The flying boom as Bullet bodies and joints (the "constraint boom"): a kinematic tanker body,
-/// the fixed tube on a pitch-outer gimbal at the pivot (btGeneric6DofSpring2Constraint with the
-/// linear axes and the roll about the boom locked), the telescope on a btSliderConstraint, and on
-/// latch a btPoint2PointConstraint from the nozzle to the ownship's UARRSI.
+/// the fixed tube on a pitch-outer gimbal at the pivot (the pivot points coincide, the pitch axis
+/// fixed in the tanker stays orthogonal to the yaw axis fixed in the tube), the telescope sliding
+/// in the tube without turning, and on latch a point joint from the nozzle to the ownship's UARRSI
+/// (the joints are constraints of our own giving Bullet just those rows: aar/boom/boom_joints.hpp).
 ///
 /// Loads: the spring-damper law (a callback) gives generalised forces on (theta, psi, x); they are
 /// applied as explicit equal-and-opposite torques/forces on the two bodies of each joint at the
@@ -28,12 +29,13 @@
 
 class btRigidBody;
 class btCollisionShape;
-class btGeneric6DofSpring2Constraint;
-class btSliderConstraint;
 class btPoint2PointConstraint;
 struct btJointFeedback;
 
 namespace aar::boom {
+
+class GimbalJoint;
+class TelescopeJoint;
 
 /// The nine tuning parameters that apply to the constraint boom (M_rmpinit does not: the spherical
 /// joint transmits a force only, the moment on the ownship is r x F).
@@ -199,8 +201,8 @@ class ConstraintBoom final : public Action, public StepObserver {
   std::unique_ptr<btRigidBody> tanker_;
   std::unique_ptr<btRigidBody> tube_;
   std::unique_ptr<btRigidBody> telescope_;
-  std::unique_ptr<btGeneric6DofSpring2Constraint> gimbal_;
-  std::unique_ptr<btSliderConstraint> slider_;
+  std::unique_ptr<GimbalJoint> gimbal_;
+  std::unique_ptr<TelescopeJoint> telescope_joint_;
   std::unique_ptr<btPoint2PointConstraint> p2p_;
   std::unique_ptr<btJointFeedback> feedback_;
   ConstraintBoomSubstep last_;
