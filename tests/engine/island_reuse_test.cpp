@@ -10,7 +10,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstring>
 #include <memory>
 #include <string>
 #include <tuple>
@@ -19,6 +18,7 @@
 #include "aar/bullet_conversions.hpp"
 #include "aar/mlcp_solver.hpp"
 #include "aar/world.hpp"
+#include "support/bullet_bits.hpp"
 #include "support/test_support.hpp"
 
 namespace aar {
@@ -26,16 +26,7 @@ namespace {
 
 constexpr double kH = 1.0 / 240.0;
 
-bool same_bits(const btVector3& a, const btVector3& b) {
-  return std::memcmp(a.m_floats, b.m_floats, 3 * sizeof(double)) == 0;
-}
-bool same_bits(const btTransform& a, const btTransform& b) {
-  bool same = same_bits(a.getOrigin(), b.getOrigin());
-  for (int i = 0; i < 3; ++i) {
-    same = same && same_bits(a.getBasis()[i], b.getBasis()[i]);
-  }
-  return same;
-}
+using test::same_bits;
 ::testing::AssertionResult same_state(const btRigidBody& a, const btRigidBody& b) {
   if (!same_bits(a.getWorldTransform(), b.getWorldTransform())) {
     return ::testing::AssertionFailure() << "transforms differ";

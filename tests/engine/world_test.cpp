@@ -8,10 +8,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstring>
 #include <limits>
 #include <memory>
 
+#include "support/bullet_bits.hpp"
 #include "support/test_support.hpp"
 
 namespace aar {
@@ -59,16 +59,7 @@ struct OffsetForce final : Action {
   std::string_view name() const override { return "offset_force"; }
 };
 
-bool same_bits(const btVector3& a, const btVector3& b) {
-  return std::memcmp(a.m_floats, b.m_floats, 3 * sizeof(double)) == 0;
-}
-bool same_bits(const btTransform& a, const btTransform& b) {
-  bool same = same_bits(a.getOrigin(), b.getOrigin());
-  for (int i = 0; i < 3; ++i) {
-    same = same && same_bits(a.getBasis()[i], b.getBasis()[i]);
-  }
-  return same;
-}
+using test::same_bits;
 
 // The same tumbling, pushed body (Bullet's implicit gyroscopic term: the stock world has no
 // midpoint torque of ours) in a World and in a stock world, stepped side by side.
