@@ -15,6 +15,7 @@
 #include "aar/simulation.hpp"
 #include "aar/timeseries.hpp"
 #include "aar/world.hpp"
+#include "tick_clock.hpp"
 
 namespace aar {
 namespace {
@@ -29,29 +30,29 @@ class Recorder final : public StepObserver {
   void after_substep(const SubstepContext& ctx) override {
     const std::int64_t done = ctx.index + 1;
     if (done >= next_) {
-      const auto t0 = Clock::now();
+      const TickClock::Ticks k0 = TickClock::now();
       ts_->sample();
-      sample_s_ += std::chrono::duration<double>(Clock::now() - t0).count();
+      sample_ticks_ += TickClock::between(k0, TickClock::now());
       ++k_;
       next_ = static_cast<std::int64_t>(std::ceil(static_cast<double>(k_) * ratio_ - 1e-9));
     }
   }
   void start() {
-    const auto t0 = Clock::now();
+    const TickClock::Ticks k0 = TickClock::now();
     ts_->sample();  // the initial state, t = 0
-    sample_s_ = std::chrono::duration<double>(Clock::now() - t0).count();
+    sample_ticks_ = TickClock::between(k0, TickClock::now());
     k_ = 1;
     next_ = static_cast<std::int64_t>(std::ceil(ratio_ - 1e-9));
   }
-  /// Wall time spent sampling the columns and formatting and streaming the rows.
-  double sample_s() const { return sample_s_; }
+  /// Time spent sampling the columns and formatting and streaming the rows, in ticks.
+  TickClock::Ticks sample_ticks() const { return sample_ticks_; }
 
  private:
   TimeSeries* ts_;
   double ratio_;
   std::int64_t k_ = 0;
   std::int64_t next_ = 0;
-  double sample_s_ = 0.0;
+  TickClock::Ticks sample_ticks_ = 0;
 };
 
 // Wall time between consecutive post-ticks: the full cost of one substep (actions, integration,
@@ -60,28 +61,28 @@ class SubstepTimer final : public StepObserver {
  public:
   /// Room for `substeps` durations, so that no reallocation lands inside a timed substep.
   void reserve(std::int64_t substeps) {
-    durations_us_.reserve(static_cast<std::size_t>(std::max<std::int64_t>(0, substeps)));
+    durations_.reserve(static_cast<std::size_t>(std::max<std::int64_t>(0, substeps)));
   }
-  void start() { last_ = Clock::now(); }
+  void start() { last_ = TickClock::now(); }
   void after_substep(const SubstepContext&) override {
-    const auto now = Clock::now();
-    durations_us_.push_back(
-        static_cast<float>(std::chrono::duration<double, std::micro>(now - last_).count()));
+    const TickClock::Ticks now = TickClock::now();
+    durations_.push_back(static_cast<float>(TickClock::between(last_, now)));
     last_ = now;
   }
-  double percentile(double q) {
-    if (durations_us_.empty()) {
+  /// The q-quantile of the substep durations [us], at `seconds_per_tick`.
+  double percentile_us(double q, double seconds_per_tick) {
+    if (durations_.empty()) {
       return 0.0;
     }
     const std::size_t k =
-        std::min(durations_us_.size() - 1, static_cast<std::size_t>(q * durations_us_.size()));
-    std::nth_element(durations_us_.begin(), durations_us_.begin() + k, durations_us_.end());
-    return durations_us_[k];
+        std::min(durations_.size() - 1, static_cast<std::size_t>(q * durations_.size()));
+    std::nth_element(durations_.begin(), durations_.begin() + k, durations_.end());
+    return durations_[k] * seconds_per_tick * 1e6;
   }
 
  private:
-  Clock::time_point last_;
-  std::vector<float> durations_us_;
+  TickClock::Ticks last_ = 0;
+  std::vector<float> durations_;  // ticks
 };
 
 double peak_rss_mb() {
@@ -153,6 +154,8 @@ RunResult run_scenario(const ScenarioSpec& spec, const RunOptions& options) {
 
   const bool progress = !options.quiet && isatty(fileno(stderr));
   const auto t0 = Clock::now();
+  TickRate tick_rate;  // the instruments' ticks in seconds, measured over the stepping loop
+  tick_rate.start();
   auto last_print = t0;
   recorder.start();
   timer.start();
@@ -176,6 +179,9 @@ RunResult run_scenario(const ScenarioSpec& spec, const RunOptions& options) {
     }
   }
   const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
+  tick_rate.stop();
+  const double seconds_per_tick = tick_rate.seconds_per_tick();
+  const double sample_s = static_cast<double>(recorder.sample_ticks()) * seconds_per_tick;
   if (progress && wall > 1.0) {
     std::fprintf(stderr, "\n");
   }
@@ -188,8 +194,8 @@ RunResult run_scenario(const ScenarioSpec& spec, const RunOptions& options) {
   r.wall_time_s = wall;
   r.real_time_factor = wall > 0 ? r.sim_time_s / wall : 0.0;
   r.startup_s = std::chrono::duration<double>(t0 - t_start).count();
-  r.substep_us_median = timer.percentile(0.5);
-  r.substep_us_p99 = timer.percentile(0.99);
+  r.substep_us_median = timer.percentile_us(0.5, seconds_per_tick);
+  r.substep_us_p99 = timer.percentile_us(0.99, seconds_per_tick);
 
   const auto t_write = Clock::now();
   sim.series().finish_stream();
@@ -234,9 +240,9 @@ RunResult run_scenario(const ScenarioSpec& spec, const RunOptions& options) {
   const double after_s = std::chrono::duration<double>(Clock::now() - t_write).count();
   // All the output costs: sampling, formatting and streaming the rows during the run, then the
   // rest of the files; and their share of the whole run (start-up, stepping, writing).
-  r.output_s = recorder.sample_s() + after_s;
+  r.output_s = sample_s + after_s;
   summary["output_write_s"] = r.output_s;
-  summary["output_sample_s"] = recorder.sample_s();
+  summary["output_sample_s"] = sample_s;
   summary["output_fraction"] = r.output_s / (r.startup_s + r.wall_time_s + after_s);
   write_text_file(out.file("summary.json"), summary.dump(2) + "\n");
   out.commit();
