@@ -2,6 +2,7 @@
 
 #include <BulletCollision/CollisionDispatch/btSimulationIslandManager.h>
 #include <BulletDynamics/ConstraintSolver/btSequentialImpulseConstraintSolver.h>
+#include <LinearMath/btSerializer.h>
 
 #include <algorithm>
 
@@ -72,11 +73,10 @@ void LeanDynamicsWorld::predictUnconstraintMotion(btScalar dt) {
   for (int i = 0; i < m_nonStaticRigidBodies.size(); ++i) {
     btRigidBody* body = m_nonStaticRigidBodies[i];
     if (!body->isStaticOrKinematicObject()) {
-      // Bullet's damping multiplies the velocities by pow(1 - d, dt) (two pow calls, 0.2 k
-      // instructions a substep), which is exactly 1 for d = 0; its extra "additional damping"
-      // has no getter, so only a body built by aar::RigidBody (which never sets it) skips.
-      if (!(body->getLinearDamping() == 0.0 && body->getAngularDamping() == 0.0 &&
-            built_undamped(body))) {
+      // Bullet's damping multiplies the velocities by pow(1 - d, dt) (two pow calls, 0.25 k
+      // instructions a body and substep), which is exactly 1 for d = 0, unless the body has
+      // Bullet's extra "additional damping".
+      if (!undamped(body)) {
         body->applyDamping(dt);
       }
       if (filtered || !skippable(body)) {
@@ -259,8 +259,65 @@ void LeanDynamicsWorld::solve_bodies_only(const SolveCall& call, const btContact
   }
 }
 
-bool LeanDynamicsWorld::built_undamped(const btRigidBody* b) const {
-  return std::find(built_undamped_.begin(), built_undamped_.end(), b) != built_undamped_.end();
+bool LeanDynamicsWorld::undamped(const btRigidBody* b) const {
+  return b->getLinearDamping() == 0.0 && b->getAngularDamping() == 0.0 &&
+         std::find(no_additional_damping_.begin(), no_additional_damping_.end(), b) !=
+             no_additional_damping_.end();
+}
+
+namespace {
+
+// A btSerializer that keeps nothing: btRigidBody::serialize with it fills the body's data struct
+// and asks the serializer only for pointer names (none here).
+class NullSerializer final : public btSerializer {
+ public:
+  const unsigned char* getBufferPointer() const override { return nullptr; }
+  int getCurrentBufferSize() const override { return 0; }
+  btChunk* allocate(size_t, int) override { return nullptr; }
+  void finalizeChunk(btChunk*, const char*, int, void*) override {}
+  void* findPointer(void*) override { return nullptr; }
+  void* getUniquePointer(void*) override { return nullptr; }
+  void startSerialization() override {}
+  void finishSerialization() override {}
+  const char* findNameForPointer(const void*) const override { return nullptr; }
+  void registerNameForPointer(const void*, const char*) override {}
+  void serializeName(const char*) override {}
+  int getSerializationFlags() const override { return 0; }
+  void setSerializationFlags(int) override {}
+  int getNumChunks() const override { return 0; }
+  const btChunk* getChunk(int) const override { return nullptr; }
+};
+
+bool has_additional_damping(const btRigidBody& b) {
+  btRigidBodyData data;
+  NullSerializer serializer;
+  b.serialize(&data, &serializer);
+  return data.m_additionalDamping != 0;
+}
+
+}  // namespace
+
+void LeanDynamicsWorld::note_damping(const btRigidBody* b) {
+  if (!has_additional_damping(*b)) {
+    no_additional_damping_.push_back(b);
+  }
+}
+
+void LeanDynamicsWorld::addRigidBody(btRigidBody* body) {
+  btDiscreteDynamicsWorld::addRigidBody(body);
+  note_damping(body);
+}
+
+void LeanDynamicsWorld::addRigidBody(btRigidBody* body, int group, int mask) {
+  btDiscreteDynamicsWorld::addRigidBody(body, group, mask);
+  note_damping(body);
+}
+
+void LeanDynamicsWorld::removeRigidBody(btRigidBody* body) {
+  no_additional_damping_.erase(
+      std::remove(no_additional_damping_.begin(), no_additional_damping_.end(), body),
+      no_additional_damping_.end());
+  btDiscreteDynamicsWorld::removeRigidBody(body);
 }
 
 bool LeanDynamicsWorld::has_filter_callback() {

@@ -33,9 +33,11 @@ class LeanDynamicsWorld final : public btDiscreteDynamicsWorld {
 
   void updateAabbs() override;
   void performDiscreteCollisionDetection() override;
-
-  // A body of an aar::RigidBody (its construction info leaves m_additionalDamping false).
-  void mark_built_undamped(const btRigidBody* b) { built_undamped_.push_back(b); }
+  // As Bullet's, and each body's "additional damping" switch is read once (it is fixed at
+  // construction, and btRigidBody has no getter for it: its serialisation is asked).
+  void addRigidBody(btRigidBody* body) override;
+  void addRigidBody(btRigidBody* body, int group, int mask) override;
+  void removeRigidBody(btRigidBody* body) override;
 
   // Substeps that reused the island pass of an earlier substep, and solver calls (one per island
   // batch) that were a bodies-only velocity update: for tests and benchmarks.
@@ -73,7 +75,9 @@ class LeanDynamicsWorld final : public btDiscreteDynamicsWorld {
   };
   class RecordingSolver;
 
-  bool built_undamped(const btRigidBody* b) const;
+  // Whether Bullet's applyDamping leaves the body as it is: no damping, and no additional damping.
+  bool undamped(const btRigidBody* b) const;
+  void note_damping(const btRigidBody* b);
   bool has_filter_callback();
   static bool never_pairs(const btCollisionObject* o);
   static bool skippable(const btCollisionObject* o);
@@ -88,7 +92,7 @@ class LeanDynamicsWorld final : public btDiscreteDynamicsWorld {
   // contacts, body by body as its convertBodies and writeBackBodies do it.
   void solve_bodies_only(const SolveCall& call, const btContactSolverInfo& info);
 
-  std::vector<const btRigidBody*> built_undamped_;
+  std::vector<const btRigidBody*> no_additional_damping_;  // bodies in the world without it
   // The island pass being reused this substep (decided in calculateSimulationIslands).
   bool reuse_islands_ = false;
   bool have_pass_ = false;           // calls_ and structure_ hold a pass that can be reused

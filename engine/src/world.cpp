@@ -80,9 +80,6 @@ RigidBody& World::add_body(std::unique_ptr<RigidBody> body, bool collides) {
     world_->addRigidBody(&body->bullet(), btBroadphaseProxy::DefaultFilter, 0);
   }
   // addRigidBody overwrites the body's gravity with the world's: that is what we want here.
-  if (auto* lean = dynamic_cast<LeanDynamicsWorld*>(world_.get())) {
-    lean->mark_built_undamped(&body->bullet());
-  }
   bodies_.push_back(std::move(body));
   return *bodies_.back();
 }

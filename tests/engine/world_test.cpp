@@ -121,6 +121,49 @@ TEST(World, ADampedBodyIsDampedExactlyAsInBulletsOwnWorld) {
   EXPECT_TRUE(same_bits(b.getWorldTransform(), stock.getWorldTransform()));
 }
 
+// The World skips the damping of a body without damping, also one it did not build (the constraint
+// boom's), but only if the body has no "additional damping" either: that one must still be damped
+// as Bullet does it (it scales slow velocities by 0.005 every substep).
+TEST(World, AdditionalDampingIsAppliedAsInBulletsOwnWorld) {
+  for (const bool additional : {false, true}) {
+    btSphereShape shape(1.0);
+    auto make = [&] {
+      btRigidBody::btRigidBodyConstructionInfo ci(500.0, nullptr, &shape, btVector3(80, 90, 100));
+      ci.m_additionalDamping = additional;
+      auto b = std::make_unique<btRigidBody>(ci);
+      b->setActivationState(DISABLE_DEACTIVATION);
+      b->setLinearVelocity(btVector3(0.05, -0.02, 0.01));  // below Bullet's 0.1 m/s threshold
+      b->setAngularVelocity(btVector3(0.03, 0.0, -0.04));
+      return b;
+    };
+    WorldParams wp;
+    wp.fixed_dt_s = kH;
+    wp.gravity_mps2 = 0.0;
+    World world(wp);
+    auto ours = make();
+    world.bullet().addRigidBody(ours.get(), btBroadphaseProxy::DefaultFilter, 0);
+    btDefaultCollisionConfiguration config;
+    btCollisionDispatcher dispatcher(&config);
+    btDbvtBroadphase broadphase;
+    btSequentialImpulseConstraintSolver solver;
+    btDiscreteDynamicsWorld stock(&dispatcher, &broadphase, &solver, &config);
+    stock.setGravity(btVector3(0, 0, 0));
+    auto theirs = make();
+    stock.addRigidBody(theirs.get(), btBroadphaseProxy::DefaultFilter, 0);
+    for (int i = 0; i < 3; ++i) {
+      world.step_substeps(1);
+      stock.stepSimulation(kH, 1, kH);
+    }
+    EXPECT_TRUE(same_bits(ours->getLinearVelocity(), theirs->getLinearVelocity())) << additional;
+    EXPECT_TRUE(same_bits(ours->getAngularVelocity(), theirs->getAngularVelocity())) << additional;
+    // Damped away (0.005^3) or untouched.
+    EXPECT_NEAR(ours->getLinearVelocity().x(), additional ? 0.05 * 1.25e-7 : 0.05, 1e-15)
+        << additional;
+    world.bullet().removeRigidBody(ours.get());
+    stock.removeRigidBody(theirs.get());
+  }
+}
+
 TEST(World, CollidingBodiesStillCollideAndOthersPassThrough) {
   // Two spheres (radius 0.5 m) flying at each other at 5 m/s from 3 m apart meet after 0.2 s;
   // colliding, the left one never gets past the right one. A third, non-colliding, sphere on
