@@ -7,6 +7,7 @@
 //   collides = false has mask 0: it can never be in a pair, so its AABB, its predicted transform
 //   and the pair search are never used. Bullet still computes them every substep (updateAabbs alone
 //   cost 3.5 k instructions per substep with the constraint boom's bodies).
+// - Damping of a body without any (pow(1 - 0, h) = 1), unless it has Bullet's additional damping.
 // - The island pass, while the world's structure is unchanged. Bullet works out the simulation
 //   islands from scratch every substep (a union-find over the bodies and joints, two sorts) only to
 //   hand the solver the same bodies and joints in the same order as the substep before. Once the
