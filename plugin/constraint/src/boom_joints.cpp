@@ -29,8 +29,8 @@ void GimbalJoint::getInfo1(btConstraintInfo1* info) {
 void GimbalJoint::getInfo2(btConstraintInfo2* info) {
   btPoint2PointConstraint::getInfo2(info);  // rows 0 to 2: the pivots coincide
   const int row = 3 * info->rowskip;
-  const btVector3 p = m_rbA.getCenterOfMassTransform().getBasis() * pitch_axis_A_;
-  const btVector3 y = m_rbB.getCenterOfMassTransform().getBasis() * yaw_axis_B_;
+  const btVector3 p = pitch_axis_W();
+  const btVector3 y = yaw_axis_W();
   const btVector3 n = p.cross(y);
   for (int i = 0; i < 3; ++i) {
     info->m_J1angularAxis[row + i] = n[i];
@@ -40,9 +40,15 @@ void GimbalJoint::getInfo2(btConstraintInfo2* info) {
 }
 
 btScalar GimbalJoint::residual() const {
-  const btVector3 p = m_rbA.getCenterOfMassTransform().getBasis() * pitch_axis_A_;
-  const btVector3 y = m_rbB.getCenterOfMassTransform().getBasis() * yaw_axis_B_;
-  return p.dot(y);
+  return pitch_axis_W().dot(yaw_axis_W());
+}
+
+btVector3 GimbalJoint::pitch_axis_W() const {
+  return m_rbA.getCenterOfMassTransform().getBasis() * pitch_axis_A_;
+}
+
+btVector3 GimbalJoint::yaw_axis_W() const {
+  return m_rbB.getCenterOfMassTransform().getBasis() * yaw_axis_B_;
 }
 
 TelescopeJoint::TelescopeJoint(btRigidBody& tube, btRigidBody& telescope)

@@ -45,6 +45,8 @@ class GimbalJoint final : public LatchJoint {
   btScalar residual() const;
 
  private:
+  btVector3 pitch_axis_W() const;  // the pitch axis fixed in A, in W
+  btVector3 yaw_axis_W() const;    // the yaw axis fixed in B, in W
   btVector3 pitch_axis_A_;
   btVector3 yaw_axis_B_;
 };
