@@ -48,14 +48,29 @@ double TankerPath::turn_radius_m() const {
                        : params_.speed_mps / std::abs(omega_);
 }
 
+const TankerPath::Heading& TankerPath::heading(double psi) const noexcept {
+  std::uint64_t key;
+  std::memcpy(&key, &psi, sizeof key);
+  // A racetrack has two headings (psi0 and psi0 + pi), one slot each.
+  Heading& h = heading_[heading_[0].valid && heading_[0].psi_bits != key ? 1 : 0];
+  if (!h.valid || h.psi_bits != key) {
+    h.dir = Vec3(std::cos(psi), std::sin(psi), 0.0);
+    h.R_W_TB = rotation_W_from_euler(psi, 0.0, 0.0);
+    h.psi_bits = key;
+    h.valid = true;
+  }
+  return h;
+}
+
 TankerState TankerPath::straight(const Vec3& p0, double psi, double tau) const noexcept {
   const double V = params_.speed_mps;
   TankerState s;
-  const Vec3 dir(std::cos(psi), std::sin(psi), 0.0);
+  const Heading& h = heading(psi);
+  const Vec3& dir = h.dir;
   s.p_W_m = p0 + V * tau * dir;
   s.v_W_mps = V * dir;
   s.a_W_mps2 = Vec3::Zero();
-  s.R_W_TB = rotation_W_from_euler(psi, 0.0, 0.0);
+  s.R_W_TB = h.R_W_TB;
   s.w_TB_radps = Vec3::Zero();
   return s;
 }

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <functional>
 
 #include "aar/units.hpp"
@@ -175,6 +176,33 @@ TEST(TankerPath, RacetrackIsContinuousAtTheJoinsAndPeriodic) {
   const double T = path.period_s();
   EXPECT_LT((path.state(123.0).p_W_m - path.state(123.0 + T).p_W_m).norm(), 1e-6);
   EXPECT_LT((path.state(0.0).p_W_m - path.state(T).p_W_m).norm(), 1e-6);
+}
+
+// state(t) keeps its last results and, on the straights, the direction and attitude of each
+// heading: asked in any order, one path gives every state bit for bit as a path that has never
+// been asked before. A racetrack has two straights (opposite headings), visited here out of turn.
+TEST(TankerPath, RememberedResultsAreTheFreshOnesBitForBit) {
+  const TankerPathParams p = racetrack_params();
+  const TankerPath path(p);
+  const double ts = path.straight_time_s(), th = path.half_turn_time_s();
+  const double times[] = {10.0,     ts + th + 20.0,        11.0,
+                          ts + 5.0, ts + th + 21.0,        ts + th + 20.0,
+                          10.0,     2 * ts + 2 * th + 3.0, ts + th + 22.0};
+  for (double t : times) {
+    const TankerState a = path.state(t);
+    const TankerState b = TankerPath(p).state(t);
+    const auto same = [](const auto& x, const auto& y) {
+      return std::memcmp(x.data(), y.data(), sizeof(double) * x.size()) == 0;
+    };
+    EXPECT_TRUE(same(a.p_W_m, b.p_W_m)) << t;
+    EXPECT_TRUE(same(a.v_W_mps, b.v_W_mps)) << t;
+    EXPECT_TRUE(same(a.a_W_mps2, b.a_W_mps2)) << t;
+    EXPECT_TRUE(same(a.R_W_TB, b.R_W_TB)) << t;
+    EXPECT_TRUE(same(a.w_TB_radps, b.w_TB_radps)) << t;
+  }
+  // Back on straight B: flying the reverse of straight A's heading.
+  EXPECT_NEAR(path.state(ts + th + 30.0).v_W_mps.dot(path.state(30.0).v_W_mps),
+              -p.speed_mps * p.speed_mps, 1e-6);
 }
 
 TEST(TankerPath, RefusesBadParameters) {

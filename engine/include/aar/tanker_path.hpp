@@ -81,6 +81,17 @@ class TankerPath {
   };
   mutable Memo memo_[2];
   mutable int memo_next_ = 0;
+  // On a straight the heading is constant, so its direction and attitude are too: worked out once
+  // per heading (keyed on the bits of psi) instead of with four sincos calls every substep. The
+  // same functions of the same psi, so the same bits.
+  struct Heading {
+    std::uint64_t psi_bits = 0;
+    bool valid = false;
+    Vec3 dir = Vec3::Zero();
+    Mat3 R_W_TB = Mat3::Identity();
+  };
+  mutable Heading heading_[2];
+  const Heading& heading(double psi) const noexcept;
 };
 
 }  // namespace aar
