@@ -3,6 +3,7 @@
 #include <BulletDynamics/Dynamics/btRigidBody.h>
 
 #include <algorithm>
+#include <cstring>
 
 namespace aar {
 
@@ -90,6 +91,10 @@ btScalar MlcpSolver::solveGroupCacheFriendlyIterations(
     btCollisionObject** bodies, int numBodies, btPersistentManifold** manifoldPtr, int numManifolds,
     btTypedConstraint** constraints, int numConstraints, const btContactSolverInfo& infoGlobal,
     btIDebugDraw* debugDrawer) {
+  if (keep_rows_) {
+    const btConstraintArray& rows = m_tmpSolverNonContactConstraintPool;
+    last_rows_.assign(&rows[0], &rows[0] + rows.size());
+  }
   if (!solveMLCP(infoGlobal)) {
     // As btMLCPSolver: count the fallback and let the iterative solver do the step.
     ++m_fallback;
@@ -126,6 +131,140 @@ btScalar MlcpSolver::solveGroupCacheFriendlyIterations(
     }
   }
   return 0.0;
+}
+
+void MlcpSolver::convertJoints(btTypedConstraint** constraints, int numConstraints,
+                               const btContactSolverInfo& infoGlobal) {
+  if (!fast_rows_) {
+    btMLCPSolver::convertJoints(constraints, numConstraints, infoGlobal);
+    return;
+  }
+  // Bullet's convertJoints, step for step, with convert_joint_rows for convertJoint.
+  for (int j = 0; j < numConstraints; ++j) {
+    constraints[j]->buildJacobian();
+    constraints[j]->internalSetAppliedImpulse(0.0);
+  }
+  int total_rows = 0;
+  m_tmpConstraintSizesPool.resizeNoInitialize(numConstraints);
+  for (int i = 0; i < numConstraints; ++i) {
+    btTypedConstraint::btConstraintInfo1& info1 = m_tmpConstraintSizesPool[i];
+    if (btJointFeedback* fb = constraints[i]->getJointFeedback()) {
+      fb->m_appliedForceBodyA.setZero();
+      fb->m_appliedTorqueBodyA.setZero();
+      fb->m_appliedForceBodyB.setZero();
+      fb->m_appliedTorqueBodyB.setZero();
+    }
+    if (constraints[i]->isEnabled()) {
+      constraints[i]->getInfo1(&info1);
+    } else {
+      info1.m_numConstraintRows = 0;
+      info1.nub = 0;
+    }
+    total_rows += info1.m_numConstraintRows;
+  }
+  m_tmpSolverNonContactConstraintPool.resizeNoInitialize(total_rows);
+  int current = 0;
+  for (int i = 0; i < numConstraints; ++i) {
+    const int rows = m_tmpConstraintSizesPool[i].m_numConstraintRows;
+    if (rows != 0) {
+      btTypedConstraint* constraint = constraints[i];
+      const int a = getOrInitSolverBody(constraint->getRigidBodyA(), infoGlobal.m_timeStep);
+      const int b = getOrInitSolverBody(constraint->getRigidBodyB(), infoGlobal.m_timeStep);
+      convert_joint_rows(&m_tmpSolverNonContactConstraintPool[current], constraint, rows, a, b,
+                         infoGlobal);
+    }
+    current += rows;
+  }
+}
+
+void MlcpSolver::convert_joint_rows(btSolverConstraint* rows, btTypedConstraint* constraint,
+                                    int row_count, int body_a, int body_b,
+                                    const btContactSolverInfo& infoGlobal) {
+  const btRigidBody& rbA = constraint->getRigidBodyA();
+  const btRigidBody& rbB = constraint->getRigidBodyB();
+  const btSolverBody& sbA = m_tmpSolverBodyPool[body_a];
+  const btSolverBody& sbB = m_tmpSolverBodyPool[body_b];
+  const int iterations = constraint->getOverrideNumSolverIterations() > 0
+                             ? constraint->getOverrideNumSolverIterations()
+                             : infoGlobal.m_numIterations;
+  m_maxOverrideNumSolverIterations = std::max(m_maxOverrideNumSolverIterations, iterations);
+  for (int j = 0; j < row_count; ++j) {
+    btSolverConstraint& row = rows[j];
+    std::memset(static_cast<void*>(&row), 0, sizeof(btSolverConstraint));
+    row.m_lowerLimit = -SIMD_INFINITY;
+    row.m_upperLimit = SIMD_INFINITY;
+    row.m_appliedImpulse = 0.0;
+    row.m_appliedPushImpulse = 0.0;
+    row.m_solverBodyIdA = body_a;
+    row.m_solverBodyIdB = body_b;
+    row.m_overrideNumSolverIterations = iterations;
+  }
+
+  btTypedConstraint::btConstraintInfo2 info2;
+  info2.fps = 1.0 / infoGlobal.m_timeStep;
+  info2.erp = infoGlobal.m_erp;
+  info2.m_J1linearAxis = rows->m_contactNormal1;
+  info2.m_J1angularAxis = rows->m_relpos1CrossNormal;
+  info2.m_J2linearAxis = rows->m_contactNormal2;
+  info2.m_J2angularAxis = rows->m_relpos2CrossNormal;
+  info2.rowskip = sizeof(btSolverConstraint) / sizeof(btScalar);
+  static_assert(sizeof(btSolverConstraint) % sizeof(btScalar) == 0, "rows are whole scalars");
+  info2.m_constraintError = &rows->m_rhs;
+  rows->m_cfm = infoGlobal.m_globalCfm;
+  info2.m_damping = infoGlobal.m_damping;
+  info2.cfm = &rows->m_cfm;
+  info2.m_lowerLimit = &rows->m_lowerLimit;
+  info2.m_upperLimit = &rows->m_upperLimit;
+  info2.m_numIterations = infoGlobal.m_numIterations;
+  constraint->getInfo2(&info2);
+
+  // Per joint: each body's velocity plus its external impulse (zero without an original body).
+  const btVector3 zero(0, 0, 0);
+  const btVector3 v_A =
+      rbA.getLinearVelocity() + (sbA.m_originalBody ? sbA.m_externalForceImpulse : zero);
+  const btVector3 w_A =
+      rbA.getAngularVelocity() + (sbA.m_originalBody ? sbA.m_externalTorqueImpulse : zero);
+  const btVector3 v_B =
+      rbB.getLinearVelocity() + (sbB.m_originalBody ? sbB.m_externalForceImpulse : zero);
+  const btVector3 w_B =
+      rbB.getAngularVelocity() + (sbB.m_originalBody ? sbB.m_externalTorqueImpulse : zero);
+  const btMatrix3x3& invI_A = rbA.getInvInertiaTensorWorld();
+  const btMatrix3x3& invI_B = rbB.getInvInertiaTensorWorld();
+  const btScalar threshold = constraint->getBreakingImpulseThreshold();
+  for (int j = 0; j < row_count; ++j) {
+    btSolverConstraint& row = rows[j];
+    if (row.m_upperLimit >= threshold) {
+      row.m_upperLimit = threshold;
+    }
+    if (row.m_lowerLimit <= -threshold) {
+      row.m_lowerLimit = -threshold;
+    }
+    row.m_originalContactPoint = constraint;
+    // I^-1 (r x n): Bullet forms it twice, for the angular component (times the angular factor)
+    // and for the diagonal; the same product, so the same bits, once here.
+    const btVector3 iMJaA = invI_A * row.m_relpos1CrossNormal;
+    const btVector3 iMJaB = invI_B * row.m_relpos2CrossNormal;
+    row.m_angularComponentA = iMJaA * rbA.getAngularFactor();
+    row.m_angularComponentB = iMJaB * rbB.getAngularFactor();
+    const btVector3 iMJlA = row.m_contactNormal1 * rbA.getInvMass();
+    const btVector3 iMJlB = row.m_contactNormal2 * rbB.getInvMass();
+    btScalar sum = iMJlA.dot(row.m_contactNormal1);
+    sum += iMJaA.dot(row.m_relpos1CrossNormal);
+    sum += iMJlB.dot(row.m_contactNormal2);
+    sum += iMJaB.dot(row.m_relpos2CrossNormal);
+    row.m_jacDiagABInv = btFabs(sum) > SIMD_EPSILON ? 1.0 / sum : 0.0;
+
+    const btScalar vel1 = row.m_contactNormal1.dot(v_A) + row.m_relpos1CrossNormal.dot(w_A);
+    const btScalar vel2 = row.m_contactNormal2.dot(v_B) + row.m_relpos2CrossNormal.dot(w_B);
+    const btScalar rel_vel = vel1 + vel2;
+    const btScalar restitution = 0.0;
+    const btScalar positional_error = row.m_rhs;  // getInfo2's
+    const btScalar velocity_error = restitution - rel_vel * info2.m_damping;
+    const btScalar penetration_impulse = positional_error * row.m_jacDiagABInv;
+    const btScalar velocity_impulse = velocity_error * row.m_jacDiagABInv;
+    row.m_rhs = penetration_impulse + velocity_impulse;
+    row.m_appliedImpulse = 0.0;
+  }
 }
 
 bool MlcpSolver::gather_blocks() {

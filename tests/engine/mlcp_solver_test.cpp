@@ -202,12 +202,14 @@ struct Mechanism {
 
   /// aligned: the kinematic body and the gimbal's frame on it keep the world's axes (exact zeros
   /// and ones in its rows, so products of its zero J M^-1 rows give signed zeros).
-  Mechanism(bool fast_build, bool aligned) : aligned_(aligned) {
+  Mechanism(bool fast_build, bool aligned, bool fast_rows = true) : aligned_(aligned) {
     config = std::make_unique<btDefaultCollisionConfiguration>();
     dispatcher = std::make_unique<btCollisionDispatcher>(config.get());
     broadphase = std::make_unique<btDbvtBroadphase>();
     solver = std::make_unique<MlcpSolver>(&dantzig);
     solver->set_fast_matrix_build(fast_build);
+    solver->set_fast_joint_rows(fast_rows);
+    solver->set_keep_joint_rows(true);
     world = std::make_unique<btDiscreteDynamicsWorld>(dispatcher.get(), broadphase.get(),
                                                       solver.get(), config.get());
     world->setGravity(btVector3(0, 0, 9.8));
@@ -362,6 +364,86 @@ TEST_P(MlcpSolverBuild, OwnMatrixBuildIsBulletsBitForBit) {
 }
 
 INSTANTIATE_TEST_SUITE_P(TurnedAndAligned, MlcpSolverBuild, ::testing::Bool());
+
+// MlcpSolver's convertJoints against Bullet's convertJoint: every byte of every joint row, after
+// every substep, on the mechanism above with the joint settings convertJoint reads added: an
+// angular factor (the angular component is scaled, the diagonal is not), a breaking threshold
+// (the bounds are clamped to it), a per-joint iteration count, joint feedback, and a joint
+// disabled for a while (no rows) and enabled again. External forces on every dynamic body give
+// the rows' external impulses; the solver's damping (not 1) scales the velocity error.
+class MlcpSolverRows : public ::testing::TestWithParam<bool> {};
+
+TEST_P(MlcpSolverRows, OwnJointRowsAreBulletsByteForByte) {
+  Mechanism fast(true, GetParam(), true);
+  Mechanism stock(true, GetParam(), false);
+  std::vector<btJointFeedback> feedback(2);
+  for (Mechanism* m : {&fast, &stock}) {
+    m->bodies[4]->setAngularFactor(btVector3(1.0, 0.5, 0.25));  // the arm
+    m->joints[3]->setBreakingImpulseThreshold(1e9);    // the latch: bounds clamped, never broken
+    m->joints[1]->setOverrideNumSolverIterations(25);  // the slider
+    m->joints[5]->setJointFeedback(&feedback[m == &fast ? 0 : 1]);  // the hinge
+    m->world->getSolverInfo().m_damping = 0.9;  // scales each row's velocity error
+  }
+  int rows_compared = 0;
+  for (int k = 0; k < 240; ++k) {
+    const bool lock_enabled = k < 80 || k >= 160;
+    fast.joints[2]->setEnabled(lock_enabled);
+    stock.joints[2]->setEnabled(lock_enabled);
+    fast.step(k);
+    stock.step(k);
+    int lock_rows = 0;
+    const auto& a = fast.solver->last_joint_rows();
+    const auto& b = stock.solver->last_joint_rows();
+    ASSERT_EQ(a.size(), b.size()) << "substep " << k;
+    for (std::size_t r = 0; r < a.size(); ++r) {
+      // Every byte but the joint pointer, which must name the same joint of each mechanism.
+      btSolverConstraint ra = a[r], rb = b[r];
+      const auto joint_index = [](const Mechanism& m, const void* p) {
+        for (std::size_t j = 0; j < m.joints.size(); ++j) {
+          if (m.joints[j].get() == p) return static_cast<int>(j);
+        }
+        return -1;
+      };
+      const int ja = joint_index(fast, ra.m_originalContactPoint);
+      ASSERT_GE(ja, 0);
+      ASSERT_EQ(ja, joint_index(stock, rb.m_originalContactPoint)) << "substep " << k;
+      lock_rows += ja == 2 ? 1 : 0;
+      ra.m_originalContactPoint = rb.m_originalContactPoint = nullptr;
+      if (std::memcmp(&ra, &rb, sizeof(btSolverConstraint)) != 0) {
+        const auto* wa = reinterpret_cast<const unsigned char*>(&ra);
+        const auto* wb = reinterpret_cast<const unsigned char*>(&rb);
+        std::size_t at = 0;
+        while (wa[at] == wb[at]) ++at;
+        FAIL() << "substep " << k << " row " << r << ": first differing byte " << at << " of "
+               << sizeof(btSolverConstraint);
+      }
+      ++rows_compared;
+    }
+    for (std::size_t i = 0; i < fast.bodies.size(); ++i) {
+      for (int c = 0; c < 3; ++c) {
+        ASSERT_TRUE(same_bits(fast.bodies[i]->getLinearVelocity()[c],
+                              stock.bodies[i]->getLinearVelocity()[c]));
+        ASSERT_TRUE(same_bits(fast.bodies[i]->getAngularVelocity()[c],
+                              stock.bodies[i]->getAngularVelocity()[c]));
+      }
+    }
+    EXPECT_EQ(lock_rows, lock_enabled ? 1 : 0) << "substep " << k;
+    // The settings reached the rows: the latch's bounds clamped, the slider's iterations set.
+    bool clamped = false, iterations = false;
+    for (std::size_t r = 0; r < a.size(); ++r) {
+      clamped = clamped || (a[r].m_upperLimit == 1e9 && a[r].m_lowerLimit == -1e9);
+      iterations = iterations || a[r].m_overrideNumSolverIterations == 25;
+    }
+    EXPECT_TRUE(clamped) << "substep " << k;
+    EXPECT_TRUE(iterations) << "substep " << k;
+  }
+  EXPECT_GT(rows_compared, 240 * 20);
+  for (int c = 0; c < 3; ++c) {
+    EXPECT_TRUE(same_bits(feedback[0].m_appliedForceBodyA[c], feedback[1].m_appliedForceBodyA[c]));
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(TurnedAndAligned, MlcpSolverRows, ::testing::Bool());
 
 }  // namespace
 }  // namespace aar

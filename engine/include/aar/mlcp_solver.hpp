@@ -26,6 +26,12 @@
 ///    it from the joint blocks directly: every element is the same sum of the same products in
 ///    the same order as Bullet's (so the matrix is bitwise the same, which a test checks), with
 ///    no allocation once the sizes are reached. With contacts Bullet's own build runs.
+/// 4. The joint rows. btSequentialImpulseConstraintSolver::convertJoint works out, per row and
+///    body, the inverse inertia times the angular Jacobian twice (once for the angular component,
+///    once for the diagonal) and the body's velocity plus its external impulse once per row.
+///    MlcpSolver's convertJoints does each once (per row, and per joint), with Bullet's
+///    expressions in Bullet's order, so every field of every row is the same bits (a test
+///    compares them); the rest is Bullet's own convertJoints.
 ///
 /// SolverKind::kMlcpDantzigStock keeps Bullet's btMLCPSolver(btDantzigSolver) for comparison.
 
@@ -59,6 +65,12 @@ class MlcpSolver final : public btMLCPSolver {
 
   /// false: build the matrix with Bullet's own createMLCPFast always (for comparison in tests).
   void set_fast_matrix_build(bool on) { fast_build_ = on; }
+  /// false: set up the joint rows with Bullet's own convertJoint always (for comparison in tests).
+  void set_fast_joint_rows(bool on) { fast_rows_ = on; }
+  /// true: keep a copy of the joint rows of every set-up (as they are before the solve), for tests.
+  void set_keep_joint_rows(bool on) { keep_rows_ = on; }
+  /// The joint rows of the last set-up (with set_keep_joint_rows(true)).
+  const std::vector<btSolverConstraint>& last_joint_rows() const { return last_rows_; }
   /// The last system built (A, b, and the bounds), for tests.
   const btMatrixXu& last_A() const { return m_A; }
   const btVectorXu& last_b() const { return m_b; }
@@ -70,6 +82,8 @@ class MlcpSolver final : public btMLCPSolver {
  protected:
   bool solveMLCP(const btContactSolverInfo& infoGlobal) override;
   void createMLCPFast(const btContactSolverInfo& infoGlobal) override;
+  void convertJoints(btTypedConstraint** constraints, int numConstraints,
+                     const btContactSolverInfo& infoGlobal) override;
   btScalar solveGroupCacheFriendlyIterations(btCollisionObject** bodies, int numBodies,
                                              btPersistentManifold** manifoldPtr, int numManifolds,
                                              btTypedConstraint** constraints, int numConstraints,
@@ -92,8 +106,14 @@ class MlcpSolver final : public btMLCPSolver {
   /// handles (else false, and Bullet's build runs).
   bool gather_blocks();
   void build_joint_matrix(const btContactSolverInfo& infoGlobal);
+  /// Bullet's convertJoint, each product worked out once (above).
+  void convert_joint_rows(btSolverConstraint* rows, btTypedConstraint* constraint, int row_count,
+                          int body_a, int body_b, const btContactSolverInfo& infoGlobal);
 
   bool fast_build_ = true;
+  bool fast_rows_ = true;
+  bool keep_rows_ = false;
+  std::vector<btSolverConstraint> last_rows_;
   bool zero_split_ = false;  ///< the last solveMLCP took the split-impulse short cut
   long fast_builds_ = 0;
   std::vector<Block> blocks_;
