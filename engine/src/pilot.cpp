@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 namespace aar {
 
@@ -16,7 +17,14 @@ HoldPositionPilot::HoldPositionPilot(const HoldPositionGains& gains, const Ownsh
 
 OwnshipControls HoldPositionPilot::command(double t, double dt, const RigidBodyState& b) {
   const PilotTarget tg = target_(t);
-  const Mat3 R_R_W = dcm_3(tg.heading_rad);  // level frame along the reference heading
+  std::uint64_t bits;
+  std::memcpy(&bits, &tg.heading_rad, sizeof bits);
+  if (!R_R_W_valid_ || bits != heading_bits_) {
+    R_R_W_ = dcm_3(tg.heading_rad);  // level frame along the reference heading
+    heading_bits_ = bits;
+    R_R_W_valid_ = true;
+  }
+  const Mat3& R_R_W = R_R_W_;
   const Vec3 p_held = b.p_W_m + b.R_W_OB * p_OB_held_;
   const Vec3 v_held = b.v_W_mps + b.R_W_OB * b.w_OB_radps.cross(p_OB_held_);
   e_R_ = R_R_W * (tg.p_W_m - p_held);

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <stdexcept>
 
@@ -324,12 +325,24 @@ void Simulation::build_ownship() {
 
   if (spec_.pilot.model == PilotSpec::Model::kHoldPosition) {
     const Vec3 p_TB_target = p_TB_contact_ + spec_.pilot.target_offset_TB_m;
-    PilotTargetFn target = [this, p_TB_target](double tt) {
+    // The heading is the tanker's, an atan2 of its attitude: kept for the last attitude (its bits
+    // as key), since on a straight the attitude does not change.
+    struct HeadingMemo {
+      bool valid = false;
+      Mat3 R_W_TB = Mat3::Zero();
+      double psi_rad = 0.0;
+    };
+    PilotTargetFn target = [this, p_TB_target, memo = HeadingMemo{}](double tt) mutable {
       const TankerState T = tanker_path_->state(tt);
       PilotTarget pt;
       pt.p_W_m = T.p_W_point(p_TB_target);
       pt.v_W_mps = T.v_W_point(p_TB_target);
-      pt.heading_rad = euler_321_psi(T.R_W_TB.transpose());
+      if (!memo.valid || std::memcmp(memo.R_W_TB.data(), T.R_W_TB.data(), sizeof(Mat3)) != 0) {
+        memo.psi_rad = euler_321_psi(T.R_W_TB.transpose());
+        memo.R_W_TB = T.R_W_TB;
+        memo.valid = true;
+      }
+      pt.heading_rad = memo.psi_rad;
       return pt;
     };
     pilot_ = std::make_unique<HoldPositionPilot>(spec_.pilot.gains, ownship_->base_controls,

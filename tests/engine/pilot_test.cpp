@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <utility>
 
 #include "aar/units.hpp"
 #include "support/ownship_fixture.hpp"
@@ -79,6 +80,33 @@ TEST_P(StepTest, RecoversFromATwoMetreStepWithoutOvershootingByHalf) {
   }
 }
 INSTANTIATE_TEST_SUITE_P(AlongCrossVertical, StepTest, ::testing::Values(0, 1, 2));
+
+// The position error is in the reference frame of the target's heading, which the pilot keeps
+// for the last heading: it must follow a change of heading, and a change back. A target 10 m
+// north of the held point and level with it: heading 0 (north) puts it 10 m ahead, heading 90 deg
+// (east) 10 m to the left (-y), heading 180 deg 10 m behind.
+TEST(HoldPositionPilot, ErrorFollowsTheTargetsHeading) {
+  double heading_rad = 0.0;
+  HoldPositionPilot pilot(HoldPositionGains{}, OwnshipControls{}, 0.0, [&](double) {
+    return PilotTarget{Vec3(10.0, 0.0, 0.0), Vec3::Zero(), heading_rad};
+  });
+  RigidBodyState b;
+  b.p_W_m = Vec3::Zero();
+  b.v_W_mps = Vec3::Zero();
+  b.R_W_OB = Mat3::Identity();
+  b.w_OB_radps = Vec3::Zero();
+  const double quarter = 0.5 * units::kPi;
+  const std::pair<double, Vec3> cases[] = {{0.0, Vec3(10, 0, 0)},
+                                           {quarter, Vec3(0, -10, 0)},
+                                           {quarter, Vec3(0, -10, 0)},
+                                           {2 * quarter, Vec3(-10, 0, 0)},
+                                           {0.0, Vec3(10, 0, 0)}};
+  for (const auto& [h, e_expected] : cases) {
+    heading_rad = h;
+    pilot.command(0.0, 0.01, b);
+    EXPECT_LT((pilot.error_R_m() - e_expected).norm(), 1e-12) << h;
+  }
+}
 
 TEST(ThrottleWorkloadMeter, SineHasKnownRmsRateAndTwoReversalsPerPeriod) {
   // throttle = 0.5 + A sin(w t): rate A w cos(w t), RMS A w / sqrt(2); two reversals a period.

@@ -8,6 +8,7 @@
 /// lateral error (PD outer, attitude/rate inner). Gains and their derivation: docs/ownship.md.
 /// It also measures its workload (throttle activity).
 
+#include <cstdint>
 #include <functional>
 #include <nlohmann/json.hpp>
 
@@ -98,6 +99,11 @@ class HoldPositionPilot {
   Vec3 e_R_ = Vec3::Zero();
   double int_x_ = 0.0, int_z_ = 0.0;
   ThrottleWorkloadMeter meter_;
+  // The reference frame's rotation for the last heading (bits of the heading as key): a tanker on
+  // a straight keeps its heading, so dcm_3's sincos is needed once per straight, not per substep.
+  std::uint64_t heading_bits_ = 0;
+  bool R_R_W_valid_ = false;
+  Mat3 R_R_W_ = Mat3::Identity();
 };
 
 }  // namespace aar
