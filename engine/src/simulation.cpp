@@ -396,7 +396,12 @@ void Simulation::add_columns() {
       const Vec3 p_TB = T.R_W_TB.transpose() * (b->p_W_point(p_OB_uarrsi) - T.p_W_m);
       r->dp_TB_uarrsi_m = p_TB - p_TB_contact_;
       r->tanker_p_W_m = T.p_W_m;
-      r->tanker_euler = euler_321_from_dcm(T.R_W_TB.transpose());
+      if (!r->tanker_euler_valid ||
+          std::memcmp(r->tanker_R_W_TB.data(), T.R_W_TB.data(), sizeof(Mat3)) != 0) {
+        r->tanker_euler = euler_321_from_dcm(T.R_W_TB.transpose());
+        r->tanker_R_W_TB = T.R_W_TB;
+        r->tanker_euler_valid = true;
+      }
     }
   });
   ts.add_column("t_s", [w] { return w->time_s(); });

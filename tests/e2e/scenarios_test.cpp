@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <numbers>
 #include <sstream>
 
 #include "support/test_support.hpp"
@@ -169,6 +170,33 @@ TEST(Scenarios, LatchedHoldStaysLatchedForTenMinutes) {
   EXPECT_EQ(r.summary["boom_strike_narrow_phase_tests"].get<int>(), 0);
   EXPECT_LT(r.summary["boom_strike_distance_evaluations"].get<int>(), 100);
   EXPECT_GT(r.summary["boom_strike_distance_evaluations"].get<int>(), 0);
+}
+
+// The tanker's attitude columns in a steady turn (the recorder keeps the angles of the last
+// attitude, since on a straight they do not change): bank constant at the scenario's 15 deg, no
+// pitch, and the heading growing at one rate, the same between every two rows.
+TEST(Scenarios, TankerAnglesFollowASteadyTurn) {
+  TempDir tmp;
+  const RunOutput r = run("refuelling_base.yaml",
+                          "--set tanker.path=turn --set tanker.bank_deg=15 --set "
+                          "simulation.duration_s=3",
+                          tmp, "o");
+  const auto& t = r.columns.at("t_s");
+  const auto& phi = r.columns.at("tanker_phi_rad");
+  const auto& theta = r.columns.at("tanker_theta_rad");
+  const auto& psi = r.columns.at("tanker_psi_rad");
+  ASSERT_GT(t.size(), 100u);
+  const double rate = (psi.back() - psi.front()) / (t.back() - t.front());
+  EXPECT_GT(rate, 0.005);  // a right turn: g tan(15 deg) / V, about 0.013 rad/s at 200 m/s
+  EXPECT_EQ(psi.front(), 0.0);
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    EXPECT_NEAR(phi[i], 15.0 * std::numbers::pi / 180.0, 1e-9) << t[i];
+    EXPECT_EQ(theta[i], 0.0) << t[i];
+    if (i > 0) {
+      // 10 digits in the file: the heading to about 1e-10 of its size.
+      EXPECT_NEAR((psi[i] - psi[i - 1]) / (t[i] - t[i - 1]), rate, 1e-6) << t[i];
+    }
+  }
 }
 
 TEST(Scenarios, ClimbingIntoTheBoomIsAStrikeOnNozzleTelescopeAndTube) {

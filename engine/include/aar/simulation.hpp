@@ -99,6 +99,9 @@ class Simulation {
     Euler321 euler;
     Vec3 dp_TB_uarrsi_m = Vec3::Zero(), tanker_p_W_m = Vec3::Zero();
     Euler321 tanker_euler;
+    // The tanker attitude tanker_euler was worked out from (its angles change only in turns).
+    Mat3 tanker_R_W_TB = Mat3::Zero();
+    bool tanker_euler_valid = false;
   };
   RowValues row_;
 };
