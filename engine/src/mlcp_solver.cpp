@@ -93,7 +93,10 @@ btScalar MlcpSolver::solveGroupCacheFriendlyIterations(
     btIDebugDraw* debugDrawer) {
   if (keep_rows_) {
     const btConstraintArray& rows = m_tmpSolverNonContactConstraintPool;
-    last_rows_.assign(&rows[0], &rows[0] + rows.size());
+    last_rows_.clear();
+    for (int i = 0; i < rows.size(); ++i) {
+      last_rows_.push_back(rows[i]);
+    }
   }
   if (!solveMLCP(infoGlobal)) {
     // As btMLCPSolver: count the fallback and let the iterative solver do the step.
