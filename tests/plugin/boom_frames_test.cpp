@@ -62,6 +62,28 @@ TEST(BoomFrames, NominalFrameTPPointsUpTheBoom) {
   EXPECT_NEAR(R.determinant(), 1.0, kRotTol);
 }
 
+TEST(BoomFrames, ThePapersAngleRouteGivesTheChainBack) {
+  // boom_loads uses the chain R_OR_TR itself where the paper goes through its 3-2-1 angles and
+  // [R321]; that is only right if the route is the identity. Random attitudes, then the boom's
+  // own range (relative pitch near theta_B); an erratum put back into dcm_321, or angles taken
+  // from the wrong entries, breaks it by far more than rounding.
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int i = 0; i < 300; ++i) {
+    const Mat3 R = i < 200 ? Mat3(Eigen::Quaterniond::UnitRandom().toRotationMatrix())
+                           : dcm_321(0.3 * u(rng), -30 * kDeg + 0.3 * u(rng), 0.3 * u(rng));
+    if (std::abs(R(0, 2)) > 0.999) continue;  // within 2.6 deg of theta_e = +-90: see below
+    EXPECT_LT((R_OR_TR_paper_route(R) - R).cwiseAbs().maxCoeff(), 1e-14) << "case " << i;
+  }
+  // Near theta_e = 90 deg the angles keep only the sum of roll and yaw well; the chain keeps
+  // everything. The route gives the matrix back only to about eps / (90 deg - theta_e), here
+  // (a nanoradian from it) about 1e-9: using the chain is the more exact of the two.
+  const Mat3 R_near = dcm_321(0.4, 90 * kDeg - 1e-9, -0.2);
+  const double route_error = (R_OR_TR_paper_route(R_near) - R_near).cwiseAbs().maxCoeff();
+  EXPECT_LT(route_error, 1e-8);
+  EXPECT_GT(route_error, 1e-12);
+}
+
 TEST(BoomFrames, ROrTrEqualsAnIndependentCompositionForRandomAttitudes) {
   // Independent construction with Eigen's active rotations (axis-angle), not dcm_*:
   //   R_TB_TP = Rz(-azim0) Ry(elev0)      (TP: yaw left by the azimuth, pitch nose-up by elev0)

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <random>
+
 #include "aar/boom/boom_loads.hpp"
 #include "boom_fixtures.hpp"
 
@@ -52,6 +54,35 @@ TEST(BoomKinematics, InverseMapRecoversTheCoordinates) {
       }
     }
   }
+}
+
+TEST(BoomKinematics, AttitudeFromTheNozzleIsTheGimbalsAttitude) {
+  // coordinates_from_nozzle builds R_TP_TR from the nozzle's components, not from its angles.
+  // Against an independent construction (Eigen's active rotations: pitch about TP's y by +theta,
+  // then yaw about the boom's z by -psi) at the angles it returns, over a wide range of nozzle
+  // positions; a sine where a cosine belongs, or a sign, is off by far more than rounding.
+  BoomGeometry g;
+  g.nominal_azimuth_rad = 3 * kDeg;
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int i = 0; i < 500; ++i) {
+    const double th = 1.2 * u(rng), ps = 1.4 * u(rng), x = 3.0 + 3.0 * u(rng);
+    const BoomCoordinates q = coordinates_from_nozzle(g, p_TP_nozzle(g, th, ps, x), Vec3::Zero());
+    ASSERT_NEAR(q.theta_rad, th, 1e-12);
+    ASSERT_NEAR(q.psi_rad, ps, 1e-12);
+    const Mat3 R_ind =
+        (AngleAxisd(q.theta_rad, Vec3::UnitY()) * AngleAxisd(-q.psi_rad, Vec3::UnitZ()))
+            .toRotationMatrix();
+    EXPECT_LT((q.R_TP_TR - R_ind).cwiseAbs().maxCoeff(), 1e-14) << "case " << i;
+    EXPECT_LT((q.R_TP_TR - R_TP_TR(q.theta_rad, q.psi_rad)).cwiseAbs().maxCoeff(), 1e-14);
+  }
+  // The boom along TP's y axis (psi = 90 deg), where the components leave theta undefined: a
+  // proper rotation still, with its x axis from the nozzle to the pivot.
+  const Vec3 p_side(0.0, 12.0, 0.0);
+  const BoomCoordinates q = coordinates_from_nozzle(g, p_side, Vec3::Zero());
+  EXPECT_TRUE(q.R_TP_TR.allFinite());
+  EXPECT_LT((q.R_TP_TR.transpose() * q.R_TP_TR - Mat3::Identity()).cwiseAbs().maxCoeff(), 1e-15);
+  EXPECT_LT((q.R_TP_TR.col(0) + p_side / 12.0).cwiseAbs().maxCoeff(), 1e-15);
 }
 
 TEST(BoomKinematics, RatesMatchCentralDifferencesInARotatingTanker) {

@@ -1,5 +1,6 @@
 #include "aar/boom/boom_kinematics.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace aar::boom {
@@ -20,6 +21,16 @@ Mat3 R_TP_TR(double theta_rad, double psi_rad) noexcept {
   return dcm_2(-theta_rad) * dcm_3(psi_rad);
 }
 
+Mat3 R_TP_TR_from_sines(double sin_theta, double cos_theta, double sin_psi,
+                        double cos_psi) noexcept {
+  // dcm_2(-theta) * dcm_3(psi) multiplied out.
+  Mat3 r;
+  r << cos_theta * cos_psi, cos_theta * sin_psi, sin_theta,  //
+      -sin_psi, cos_psi, 0.0,                                //
+      -sin_theta * cos_psi, -sin_theta * sin_psi, cos_theta;
+  return r;
+}
+
 Vec3 p_TP_nozzle(const BoomGeometry& g, double theta_rad, double psi_rad, double x_m) noexcept {
   const double L = g.full_length_m - x_m;
   return -L * R_TP_TR(theta_rad, psi_rad).col(0);
@@ -37,15 +48,23 @@ BoomCoordinates coordinates_from_nozzle(const BoomGeometry& g, const GeometryRot
   q.length_m = L;
   q.x_m = g.full_length_m - L;
   // p_TP = L (-c(theta) c(psi), s(psi), s(theta) c(psi)).
-  q.psi_rad = std::asin(std::clamp(p_TP.y() / L, -1.0, 1.0));
+  const double sin_psi = std::clamp(p_TP.y() / L, -1.0, 1.0);
+  q.psi_rad = std::asin(sin_psi);
   q.theta_rad = std::atan2(p_TP.z(), -p_TP.x());
-  q.R_TP_TR = R_TP_TR(q.theta_rad, q.psi_rad);
+  // The attitude from the same components, not from the angles again: with h = L cos(psi), the
+  // nozzle's distance from TP's y axis, cos(theta) = -x/h, sin(theta) = z/h, cos(psi) = h/L.
+  // Identical to R_TP_TR(theta, psi) but for rounding (tests: BoomKinematics.*). The boom along
+  // TP's y axis (h = 0, psi = +-90 deg, far outside any envelope) takes the angles' route.
+  const double h = std::sqrt(p_TP.x() * p_TP.x() + p_TP.z() * p_TP.z());
+  const double L_cos_psi = h > 0.0 ? h : L * std::cos(q.psi_rad);
+  q.R_TP_TR = h > 0.0 ? R_TP_TR_from_sines(p_TP.z() / h, -p_TP.x() / h, sin_psi, h / L)
+                      : R_TP_TR(q.theta_rad, q.psi_rad);
   q.p_TP_nozzle_m = p_TP;
   q.v_TP_nozzle_mps = v_TP;
   // In TR components the Jacobian d p / d(theta, psi, x) has columns L cos(psi) z, L y and x,
   // so the rates are read off the TR components of the relative velocity.
   const Vec3 v_TR = q.R_TP_TR.transpose() * v_TP;
-  q.theta_dot_radps = v_TR.z() / (L * std::cos(q.psi_rad));
+  q.theta_dot_radps = v_TR.z() / L_cos_psi;
   q.psi_dot_radps = v_TR.y() / L;
   q.x_dot_mps = v_TR.x();
   const Vec3 p_TB = rot.R_TB_TP * p_TP;

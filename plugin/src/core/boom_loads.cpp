@@ -36,6 +36,11 @@ Mat3 R_OR_TR_chain(const GeometryRotations& rot, const Mat3& R_W_TB, const Mat3&
   return R_OR_OB * R_W_OB.transpose() * R_W_TB * rot.R_TB_TP * R_TP_TR_;
 }
 
+Mat3 R_OR_TR_paper_route(const Mat3& R_OR_TR) noexcept {
+  const EulerAngles321 e = euler_321(R_OR_TR);
+  return dcm_321(e.psi, e.theta, e.phi);
+}
+
 Vec3 M_OB_paper(const BoomGeometry& g, const Vec3& F_OR) noexcept {
   return M_OB_paper(g, geometry_rotations(g), F_OR);
 }
@@ -64,9 +69,10 @@ BoomLoads boom_loads(const BoomParams& p, const GeometryRotations& rot, const Bo
   b.generalised = generalised_forces(p, q);
   b.d_b_m = lever_length(p, q);
   b.F_TR_N = F_TR_from_generalised(p, q, b.generalised);
-  // The paper's route: the relative attitude as 3-2-1 angles, then [R321] (corrected).
-  b.relative = euler_321(R_OR_TR_chain(rot, R_W_TB, R_W_OB, q.R_TP_TR));
-  b.R_OR_TR = dcm_321(b.relative.psi, b.relative.theta, b.relative.phi);
+  // The paper takes the relative attitude to 3-2-1 angles and builds [R321] (corrected) from
+  // them; that matrix is the chain itself (R_OR_TR_paper_route, tested equal), so the chain is
+  // used as it is: three fewer inverse and six fewer direct trigonometric functions a substep.
+  b.R_OR_TR = R_OR_TR_chain(rot, R_W_TB, R_W_OB, q.R_TP_TR);
   b.F_OR_N = b.R_OR_TR * b.F_TR_N;
   b.F_OB_N = rot.R_OB_OR * b.F_OR_N;
   b.M_OB_Nm = p.options.moment_model == MomentModel::kPaper ? M_OB_paper(p.geometry, rot, b.F_OR_N)

@@ -64,6 +64,9 @@ struct GeometryRotations {
 GeometryRotations geometry_rotations(const BoomGeometry& g) noexcept;
 /// R_TP_TR of the boom at (theta, psi): dcm_2(-theta) * dcm_3(psi).
 Mat3 R_TP_TR(double theta_rad, double psi_rad) noexcept;
+/// The same from the angles' sines and cosines (no trigonometry).
+Mat3 R_TP_TR_from_sines(double sin_theta, double cos_theta, double sin_psi,
+                        double cos_psi) noexcept;
 /// Nozzle position from the pivot [m, TP] for given coordinates (the forward map).
 Vec3 p_TP_nozzle(const BoomGeometry& g, double theta_rad, double psi_rad, double x_m) noexcept;
 /// Coordinates and rates from the nozzle's position and tanker-relative velocity in TP.

@@ -29,6 +29,11 @@ Mat3 R_OR_TR_chain(const BoomGeometry& g, const Mat3& R_W_TB, const Mat3& R_W_OB
                    const Mat3& R_TP_TR) noexcept;
 Mat3 R_OR_TR_chain(const GeometryRotations& rot, const Mat3& R_W_TB, const Mat3& R_W_OB,
                    const Mat3& R_TP_TR) noexcept;
+/// The paper's route from the chain to [R321]: its 3-2-1 angles (psi_e, theta_e, phi_e), then
+/// dcm_321 of them. The same matrix but for rounding, away from theta_e = +-90 deg where the angles
+/// lose the roll-yaw split; boom_loads uses the chain itself, and the relative angles are
+/// euler_321(BoomLoads::R_OR_TR) wherever they are wanted.
+Mat3 R_OR_TR_paper_route(const Mat3& R_OR_TR) noexcept;
 
 /// Moments about the CG [N m, OB] of the nozzle force, per moment_model.
 /// Paper: M_x = 0, M_y = F_ORx dx_loa - F_ORz dz_loa, M_z = F_ORy sqrt(dx^2 + dz^2), with the
@@ -43,12 +48,11 @@ struct BoomLoads {
   BoomCoordinates coordinates;
   GeneralisedForces generalised;
   double d_b_m = 0.0;
-  Vec3 F_TR_N = Vec3::Zero();  ///< nozzle force on the ownship, TR
-  EulerAngles321 relative;     ///< psi_e, theta_e, phi_e of R_OR_TR [rad]
-  Mat3 R_OR_TR = Mat3::Identity();
-  Vec3 F_OR_N = Vec3::Zero();   ///< R_OR_TR F_TR
-  Vec3 F_OB_N = Vec3::Zero();   ///< R2'(theta_B) F_OR
-  Vec3 M_OB_Nm = Vec3::Zero();  ///< about the CG, per moment_model
+  Vec3 F_TR_N = Vec3::Zero();       ///< nozzle force on the ownship, TR
+  Mat3 R_OR_TR = Mat3::Identity();  ///< the chain R_OR_TR_chain; its angles: euler_321(R_OR_TR)
+  Vec3 F_OR_N = Vec3::Zero();       ///< R_OR_TR F_TR
+  Vec3 F_OB_N = Vec3::Zero();       ///< R2'(theta_B) F_OR
+  Vec3 M_OB_Nm = Vec3::Zero();      ///< about the CG, per moment_model
 };
 
 /// The loads for given coordinates (the nozzle wherever q says) and attitudes.
