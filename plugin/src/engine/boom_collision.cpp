@@ -197,4 +197,16 @@ BoomPoseW pose_from_bodies(const BoomBodiesW& b, double tube_length_m, double te
   return p;
 }
 
+BoomPoseW pose_from_coordinates(const TankerState& T, const Mat3& R_TB_TP, const Vec3& p_TB_pivot_m,
+                                const BoomCoordinates& q) {
+  BoomPoseW p;
+  p.R_W_BB = T.R_W_TB * (R_TB_TP * q.R_TP_TR);
+  p.p_W_pivot_m = T.p_W_point(p_TB_pivot_m);
+  p.x_m = q.x_m;
+  p.v_W_pivot_mps = T.v_W_point(p_TB_pivot_m);
+  p.w_W_radps = T.R_W_TB * T.w_TB_radps;
+  p.x_dot_mps = q.x_dot_mps;
+  return p;
+}
+
 }  // namespace aar::boom

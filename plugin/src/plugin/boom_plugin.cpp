@@ -33,7 +33,6 @@
 #include "aar/boom/boom_yaml.hpp"
 #include "aar/boom/constraint_boom.hpp"
 #include "aar/boom/coordinates_memo.hpp"
-#include "aar/boom_pose.hpp"
 #include "aar/bullet_conversions.hpp"
 #include "aar/plugin_api.hpp"
 #include "aar/units.hpp"
@@ -285,19 +284,9 @@ class BoomPlugin final : public aar::PluginInstance, public aar::StepObserver {
     if (action_) {
       // The analytical boom: its coordinates (at the UARRSI when latched, else nominal) on the
       // tanker as it is now.
-      pose = [this, tanker = ctx.tanker_state] {
-        const aar::TankerState T = tanker();
-        const aar::boom::BoomCoordinates& q = action_->last().coordinates;
-        aar::boom::BoomPoseW p;
-        p.R_W_BB = T.R_W_TB * aar::R_TB_BB(q.elevation_rad, q.azimuth_rad);
-        p.p_W_pivot_m = T.p_W_point(params_.geometry.p_TB_pivot_m);
-        p.x_m = q.x_m;
-        // Carried by the tanker (the boom's own angular rates are left out: at most a few
-        // hundredths of a rad/s, against the tanker's speed they change nothing that matters).
-        p.v_W_pivot_mps = T.v_W_point(params_.geometry.p_TB_pivot_m);
-        p.w_W_radps = T.R_W_TB * T.w_TB_radps;
-        p.x_dot_mps = q.x_dot_mps;
-        return p;
+      pose = [this, tanker = ctx.tanker_state, R_TB_TP = aar::boom::R_TB_TP(params_.geometry)] {
+        return aar::boom::pose_from_coordinates(tanker(), R_TB_TP, params_.geometry.p_TB_pivot_m,
+                                                action_->last().coordinates);
       };
     } else {
       pose = [this] {

@@ -25,11 +25,13 @@
 #include <memory>
 #include <vector>
 
+#include "aar/boom/boom_kinematics.hpp"
 #include "aar/events.hpp"
 #include "aar/frames.hpp"
 #include "aar/mesh_asset.hpp"
 #include "aar/mesh_collision.hpp"
 #include "aar/rigid_body.hpp"
+#include "aar/tanker_state.hpp"
 #include "aar/world.hpp"
 
 namespace aar::boom {
@@ -117,5 +119,13 @@ struct BoomBodiesW {
 };
 BoomPoseW pose_from_bodies(const BoomBodiesW& b, double tube_length_m, double telescope_length_m,
                            double L_full_m);
+
+/// The BB pose of the analytical boom at coordinates q on the tanker T: R_W_BB = R_W_TB R_TB_TP
+/// R_TP_TR (TR's x points from the nozzle to the pivot, as BB's does; with a zero nominal azimuth
+/// R_TB_TP R_TP_TR is boom_pose.hpp's R_TB_BB(elev0 + theta, psi)), so that the mesh's nozzle is
+/// at the pivot plus q.p_TP_nozzle_m. Velocities: those of the tanker at the pivot, its angular
+/// velocity (the boom's own rates, a few hundredths of a rad/s, left out) and q.x_dot_mps.
+BoomPoseW pose_from_coordinates(const TankerState& T, const Mat3& R_TB_TP, const Vec3& p_TB_pivot_m,
+                                const BoomCoordinates& q);
 
 }  // namespace aar::boom
