@@ -52,6 +52,21 @@ Mat3 R_OB_wind(double alpha, double beta) noexcept {
   return R;
 }
 
+Mat3 R_OB_wind(const AeroState& air) noexcept {
+  const Vec3& v = air.v_OB_air_mps;
+  const double h = std::sqrt(v.x() * v.x() + v.z() * v.z());
+  if (!(h > 0.0) || !(air.tas_mps > kMinAirspeed_mps)) {
+    return R_OB_wind(air.alpha_rad, air.beta_rad);
+  }
+  const double ca = v.x() / h, sa = v.z() / h;
+  const double sb = std::clamp(v.y() / air.tas_mps, -1.0, 1.0), cb = h / air.tas_mps;
+  Mat3 R;
+  R << ca * cb, -ca * sb, -sa,  //
+      sb, cb, 0.0,              //
+      sa * cb, -sa * sb, ca;
+  return R;
+}
+
 Wrench aero_loads(const AircraftParams& p, const OwnshipInputs& in, AeroState* out) {
   return aero_loads(p, in, air_data(in.body, in.airflow), out);
 }
@@ -83,7 +98,7 @@ Wrench aero_loads(const AircraftParams& p, const OwnshipInputs& in, const AeroSt
            c.Cn_dr * u.rudder_rad;
     const double qS = s.qbar_Pa * p.ref.S_m2;
     const Vec3 F_wind(-qS * s.CD, qS * s.CY, -qS * s.CL);
-    w.F_OB_N = R_OB_wind(a, b) * F_wind;
+    w.F_OB_N = R_OB_wind(s) * F_wind;
     const Vec3 M_ref(qS * p.ref.b_m * s.Cl, qS * p.ref.cbar_m * s.Cm, qS * p.ref.b_m * s.Cn);
     w.M_OB_Nm = M_ref + p.ref.p_OB_aero_ref_m.cross(w.F_OB_N);
   }
@@ -145,7 +160,7 @@ Wrench ground_effect_loads(const AircraftParams& p, const OwnshipInputs& in, con
   Wrench w;
   const double qS = s.qbar_Pa * p.ref.S_m2;
   if (g.dCL != 0.0 || g.dCD != 0.0) {
-    w.F_OB_N = R_OB_wind(s.alpha_rad, s.beta_rad) * Vec3(-qS * g.dCD, 0.0, -qS * g.dCL);
+    w.F_OB_N = R_OB_wind(s) * Vec3(-qS * g.dCD, 0.0, -qS * g.dCL);
     w.M_OB_Nm = p.ref.p_OB_aero_ref_m.cross(w.F_OB_N);
   }
   if (out) {

@@ -63,6 +63,30 @@ TEST_F(OwnshipLoadsTest, WindAxesRotationIsOrthonormalWithXAlongTheAirVelocity) 
   EXPECT_NEAR((R.col(0) - v_alpha_beta(1.0, 0.1, 0.2)).norm(), 0.0, 1e-15);
 }
 
+TEST_F(OwnshipLoadsTest, WindAxesFromTheAirVelocityAreThoseOfItsAngles) {
+  // aero_loads builds the wind axes from the air velocity's components, not from alpha and beta.
+  // Against R_OB_wind(alpha, beta) (sines and cosines of the angles) for air from every quarter,
+  // tail winds (|alpha| > 90 deg) and steep sideslip included; a sine for a cosine, or a sign,
+  // is off by far more than rounding.
+  for (double a_deg : {-170.0, -95.0, -20.0, 0.0, 3.0, 14.0, 89.0, 120.0}) {
+    for (double b_deg : {-80.0, -10.0, 0.0, 2.5, 45.0}) {
+      const double a = units::deg_to_rad(a_deg), b = units::deg_to_rad(b_deg);
+      const OwnshipInputs in = at(v_alpha_beta(150.0, a, b));
+      const AeroState s = air_data(in.body, in.airflow);
+      EXPECT_LT((R_OB_wind(s) - R_OB_wind(a, b)).cwiseAbs().maxCoeff(), 1e-14)
+          << "alpha " << a_deg << " beta " << b_deg;
+      EXPECT_LT((R_OB_wind(s).col(0) - s.v_OB_air_mps / s.tas_mps).cwiseAbs().maxCoeff(), 1e-15);
+    }
+  }
+  // Air straight from the right (no u-w component): alpha is atan2(0, 0) = 0, beta 90 deg; the
+  // angles' route, a proper rotation with x along the air velocity.
+  const AeroState side =
+      air_data(at(Vec3(0.0, 150.0, 0.0)).body, at(Vec3(0.0, 150.0, 0.0)).airflow);
+  EXPECT_LT((R_OB_wind(side) - R_OB_wind(side.alpha_rad, side.beta_rad)).cwiseAbs().maxCoeff(),
+            1e-15);
+  EXPECT_LT((R_OB_wind(side).col(0) - Vec3::UnitY()).cwiseAbs().maxCoeff(), 1e-15);
+}
+
 TEST_F(OwnshipLoadsTest, PositiveAlphaGivesLiftUpAndDragBack) {
   const double a = 0.06, V = 208.0;
   const OwnshipInputs in = at(v_alpha_beta(V, a, 0.0));

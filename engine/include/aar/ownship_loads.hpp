@@ -62,6 +62,11 @@ AeroState air_data(const RigidBodyState& body, const Airflow& air) noexcept;
 
 /// Rotation taking wind-axis components (x along the air velocity) to OB components.
 Mat3 R_OB_wind(double alpha_rad, double beta_rad) noexcept;
+/// The same for air data from air_data(), built from the air velocity's components instead of
+/// sines and cosines of the angles found from them (cos alpha = u / h, sin alpha = w / h,
+/// sin beta = v / V, cos beta = h / V with h = sqrt(u^2 + w^2)): R_OB_wind(alpha, beta) but for
+/// rounding. Air with no u-w component (straight from the side) takes the angles' route.
+Mat3 R_OB_wind(const AeroState& air) noexcept;
 
 struct Wrench {
   Vec3 F_OB_N = Vec3::Zero();   ///< force [N], OB
