@@ -2,9 +2,13 @@
 // detection puts the analytical boom's mesh.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <random>
+
 #include "aar/boom/boom_collision.hpp"
 #include "aar/boom/boom_loads.hpp"
 #include "aar/boom_pose.hpp"
+#include "aar/bullet_conversions.hpp"
 #include "boom_fixtures.hpp"
 
 namespace aar::boom {
@@ -90,6 +94,27 @@ TEST(BoomStrikePose, VelocitiesAreTheTankersAtThePivot) {
   const Vec3 r_W = T.R_W_TB * g.p_TB_pivot_m;
   EXPECT_LT((pose.v_W_pivot_mps - (T.v_W_mps + w_W.cross(r_W))).norm(), 1e-12);
   EXPECT_EQ(pose.x_dot_mps, 0.3);
+}
+
+TEST(BoomStrikeClearance, RotationChordIsTwiceTheSineOfHalfTheAngle) {
+  // The clearance check bounds how far a part turned by the chord 2 sin(angle / 2) r. Against
+  // axis-angle rotations between two random orientations: small angles (where a trace formula
+  // would lose digits), large ones, and a half turn (chord 2).
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (double angle : {1e-9, 1e-4, 0.02, 0.7, 2.0, 3.0, kPi}) {
+    for (int i = 0; i < 20; ++i) {
+      const Mat3 R_b = Eigen::Quaterniond::UnitRandom().toRotationMatrix();
+      const Vec3 axis = Vec3(u(rng), u(rng), u(rng)).normalized();
+      const Mat3 R_a = AngleAxisd(angle, axis).toRotationMatrix() * R_b;
+      const double chord = rotation_chord(to_bt_matrix(R_a), to_bt_matrix(R_b));
+      EXPECT_NEAR(chord, 2.0 * std::sin(0.5 * angle), 1e-15 + 1e-12 * angle) << angle;
+      // The farthest a unit vector moves: reached on the plane normal to the axis.
+      const Vec3 in_plane = axis.unitOrthogonal();
+      EXPECT_NEAR(((R_a - R_b) * (R_b.transpose() * in_plane)).norm(), chord, 1e-12);
+    }
+  }
+  EXPECT_EQ(rotation_chord(to_bt_matrix(Mat3::Identity()), to_bt_matrix(Mat3::Identity())), 0.0);
 }
 
 }  // namespace

@@ -142,9 +142,8 @@ void BoomCollision::place(const BoomPoseW& pose) {
     }
     if (c.clearance_m > 0.0) {
       const btVector3 dt = T_own_part.getOrigin() - c.T_own_part.getOrigin();
-      const btQuaternion dq = T_own_part.getRotation() * c.T_own_part.getRotation().inverse();
-      const double angle = dq.getAngleShortestPath();
-      const double moved = dt.length() + 2.0 * std::sin(0.5 * angle) * c.radius_m;
+      const double moved =
+          dt.length() + rotation_chord(T_own_part.getBasis(), c.T_own_part.getBasis()) * c.radius_m;
       if (moved < c.clearance_m - kSafety_m) {
         monitor_->set_part_active(k, false);  // still provably clear
         continue;
@@ -195,6 +194,15 @@ BoomPoseW pose_from_bodies(const BoomBodiesW& b, double tube_length_m, double te
   const Vec3 v_tube_there = b.v_W_tube_cg + b.w_W_tube.cross(b.p_W_telescope_cg - b.p_W_tube_cg);
   p.x_dot_mps = -(b.v_W_telescope_cg - v_tube_there).dot(u_W);
   return p;
+}
+
+double rotation_chord(const btMatrix3x3& R_a, const btMatrix3x3& R_b) {
+  // |R_a - R_b|_F^2 = 6 - 2 tr(R_a R_b^T) = 4 (1 - cos angle) = 8 sin^2(angle / 2).
+  double sum2 = 0.0;
+  for (int i = 0; i < 3; ++i) {
+    sum2 += (R_a[i] - R_b[i]).length2();
+  }
+  return std::sqrt(0.5 * sum2);
 }
 
 BoomPoseW pose_from_coordinates(const TankerState& T, const Mat3& R_TB_TP, const Vec3& p_TB_pivot_m,

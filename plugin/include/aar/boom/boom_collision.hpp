@@ -120,6 +120,11 @@ struct BoomBodiesW {
 BoomPoseW pose_from_bodies(const BoomBodiesW& b, double tube_length_m, double telescope_length_m,
                            double L_full_m);
 
+/// 2 sin(angle / 2) for the angle of the rotation between the orientations R_a and R_b: the
+/// farthest a point at unit distance from the origin moves when R_b turns into R_a. From the
+/// entries (|R_a - R_b|_F / sqrt(2)), without converting either to a quaternion or an angle.
+double rotation_chord(const btMatrix3x3& R_a, const btMatrix3x3& R_b);
+
 /// The BB pose of the analytical boom at coordinates q on the tanker T: R_W_BB = R_W_TB R_TB_TP
 /// R_TP_TR (TR's x points from the nozzle to the pivot, as BB's does; with a zero nominal azimuth
 /// R_TB_TP R_TP_TR is boom_pose.hpp's R_TB_BB(elev0 + theta, psi)), so that the mesh's nozzle is
