@@ -281,6 +281,7 @@ ReplayInfo write_replay(const fs::path& run_dir, const fs::path& out) {
   if (t0 < 0.0) {
     info.notes += "t_s starts at " + format_double(t_first) + ": key times shifted to start at 0\n";
   }
+  const Mat3 R_TB_BB_nominal = R_TB_BB_from_boom_coordinates(elev0, az0, 0.0, 0.0);
   for (std::size_t r = 0; r < tab.rows.size(); ++r) {
     const auto& row = tab.rows[r];
     auto v = [&](int c, double fallback) {
@@ -295,16 +296,16 @@ ReplayInfo write_replay(const fs::path& run_dir, const fs::path& out) {
     const Vec3 p_W_t(v(c_tx, 0), v(c_ty, 0), v(c_tz, 0));
     const double tphi = v(c_tphi, 0), ttheta = v(c_ttheta, 0), tpsi = v(c_tpsi, 0);
     const Mat3 R_W_TB = rotation_W_from_euler(tpsi, ttheta, tphi);
-    const double elev = elev0 + v(c_bth, 0), az = az0 + v(c_bps, 0), x = v(c_bx, x0);
+    const double theta_b = v(c_bth, 0), psi_b = v(c_bps, 0), x = v(c_bx, x0);
     // The ownship's nominal pose: nozzle (boom at its nominal pose) at the UARRSI, tanker's angles.
     const Vec3 p_W_nozzle_nom =
-        p_W_t + R_W_TB * (p_TB_pivot + p_TB_nozzle_from_pivot(elev0, az0, bg.length_full_m - x0));
+        p_W_t + R_W_TB * (p_TB_pivot + R_TB_BB_nominal * Vec3(-(bg.length_full_m - x0), 0, 0));
     const Vec3 p_W_own_nom = p_W_nozzle_nom - R_W_TB * p_OB_uarrsi;
     const Vec3 p_W_o(v(c_ox, p_W_own_nom.x()), v(c_oy, p_W_own_nom.y()), v(c_oz, p_W_own_nom.z()));
     const Mat3 R_W_OB =
         rotation_W_from_euler(v(c_opsi, tpsi), v(c_otheta, ttheta), v(c_ophi, tphi));
-    for (double q : {p_W_t.x(), p_W_t.y(), p_W_t.z(), p_W_o.x(), p_W_o.y(), p_W_o.z(), elev, az, x,
-                     tphi, ttheta, tpsi}) {
+    for (double q : {p_W_t.x(), p_W_t.y(), p_W_t.z(), p_W_o.x(), p_W_o.y(), p_W_o.z(), theta_b,
+                     psi_b, x, tphi, ttheta, tpsi}) {
       if (!std::isfinite(q)) {
         throw InputError(SourceLocation{csv_file.string(), static_cast<int>(r) + 2, 0},
                          "a pose column", "a value that is not a finite number", "finite numbers");
@@ -314,7 +315,7 @@ ReplayInfo write_replay(const fs::path& run_dir, const fs::path& out) {
     R_G_TB.push_back(R_GW * R_W_TB);
     p_G_own.push_back(R_GW * p_W_o);
     R_G_OB.push_back(R_GW * R_W_OB);
-    R_TB_BBs.push_back(R_TB_BB(elev, az));
+    R_TB_BBs.push_back(R_TB_BB_from_boom_coordinates(elev0, az0, theta_b, psi_b));
     p_BB_tele.push_back(bg.p_BB_telescope_root + Vec3(x, 0, 0));
   }
   info.keys = t.size();

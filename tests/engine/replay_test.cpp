@@ -238,6 +238,48 @@ TEST(Replay, AbsentColumnsPutTheOwnshipAtNominalContact) {
   }
 }
 
+TEST(Replay, ANominalAzimuthTurnsTheNominalBoomBeforeItsPitch) {
+  // With a nominal azimuth a0 the time history's boom_theta and boom_psi are about the nominal boom
+  // TB turned by -a0 about z and pitched by e0 (docs/boom-model.md, TP), so the nozzle is at the
+  // pivot plus L Rz(-a0) (-cos e cos psi, sin psi, sin e cos psi), e = e0 + theta, written out:
+  // (-ca ce cpsi + sa spsi, sa ce cpsi + ca spsi, se cpsi). Adding a0 to psi inside the engine's
+  // pitch-outer gimbal instead puts it about 0.2 m off at 6 deg and 17 m.
+  TempDir tmp;
+  // 6 deg as the summary holds it (six decimals), so that the closed form uses the same number.
+  const std::string a0_text = std::to_string(6.0 * kPi / 180.0);
+  const double a0 = std::stod(a0_text), ca = std::cos(a0), sa = std::sin(a0);
+  const std::string geometry =
+      "{\"nominal_elevation_rad\": 0.5235987755982988, "
+      "\"nominal_azimuth_rad\": " +
+      a0_text + ", \"length_full_m\": 17.0}";
+  const auto rows = fake_rows();
+  write_fake_run(tmp / "run", rows, true, geometry);
+  write_replay(tmp / "run", tmp / "replay.glb");
+  const Replay r(tmp / "replay.glb");
+  for (unsigned k = 0; k < rows.size(); ++k) {
+    const Row& row = rows[k];
+    const double e = kPi / 6 + row.bth, psi = row.bps, L = 17.0 - row.bx;
+    const double ce = std::cos(e), se = std::sin(e), cp = std::cos(psi), sp = std::sin(psi);
+    const Vec3 u_TB(-ca * ce * cp + sa * sp, sa * ce * cp + ca * sp, se * cp);
+    const Vec3 p_W_nozzle_want =
+        Vec3(row.tx, row.ty, row.tz) +
+        R_euler(row.tpsi, row.ttheta, row.tphi) * (Vec3(-24.5, 0, 0) + L * u_TB);
+    const Vec3 p_W_nozzle = W_from_gltf(r.global("boom.nozzle", k).block<3, 1>(0, 3));
+    EXPECT_LE((p_W_nozzle - p_W_nozzle_want).norm(), kPosTol_m) << "key " << k;
+  }
+  // Without the ownship's columns it sits where its UARRSI meets that nominal nozzle.
+  write_fake_run(tmp / "bare", rows, false, geometry);
+  write_replay(tmp / "bare", tmp / "bare.glb");
+  const Replay b(tmp / "bare.glb");
+  const Vec3 nozzle = b.global("boom.nozzle", 0).block<3, 1>(0, 3);
+  const Vec3 uarrsi = b.global("ownship.uarrsi", 0).block<3, 1>(0, 3);
+  EXPECT_LE((nozzle - uarrsi).norm(), kPosTol_m);
+  // Full extension (x = 0), level tanker at the origin: the nozzle 17 m from the pivot along
+  // Rz(-a0) (-cos 30, 0, sin 30).
+  const Vec3 u_nominal(-ca * std::cos(kPi / 6), sa * std::cos(kPi / 6), std::sin(kPi / 6));
+  EXPECT_LE((W_from_gltf(nozzle) - (Vec3(-24.5, 0, 0) + 17.0 * u_nominal)).norm(), kPosTol_m);
+}
+
 TEST(Replay, ABoomLengthThatDisagreesWithTheMeshIsRefused) {
   TempDir tmp;
   write_fake_run(tmp / "run", fake_rows(), true,

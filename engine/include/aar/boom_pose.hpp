@@ -23,4 +23,13 @@ Mat3 R_TB_BB(double elevation_rad, double azimuth_rad) noexcept;
 /// Nozzle position [m, TB] from the pivot for elevation, azimuth and pivot-to-nozzle length [m].
 Vec3 p_TB_nozzle_from_pivot(double elevation_rad, double azimuth_rad, double length_m) noexcept;
 
+/// R_TB_BB for a time history's boom_theta_rad and boom_psi_rad about the nominal boom (elevation
+/// e0, azimuth a0). Both boom models record them in the analytical model's convention
+/// (docs/boom-model.md): the nominal boom is TB turned by -a0 about z, then pitched by e0 (azimuth
+/// outer, R_TB_TP = Rz(-a0) Ry(e0)); the boom is then pitched by theta about that frame's y and
+/// yawed by -psi about its own z. So R_TB_BB = Rz(-a0) Ry(e0 + theta) Rz(-psi), which is
+/// R_TB_BB(e0 + theta, psi) when a0 = 0 and differs from R_TB_BB(e0 + theta, a0 + psi) otherwise.
+Mat3 R_TB_BB_from_boom_coordinates(double nominal_elevation_rad, double nominal_azimuth_rad,
+                                   double theta_rad, double psi_rad) noexcept;
+
 }  // namespace aar
