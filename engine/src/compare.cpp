@@ -62,8 +62,8 @@ nlohmann::ordered_json run_compare(const std::string& scenario_path,
   ro.out_dir = out.file(second);
   run_scenario(spec_b, ro);
 
-  const RunTable a = read_run_csv(out.file("analytical") / "timeseries.csv");
-  const RunTable b = read_run_csv(out.file(second) / "timeseries.csv");
+  const RunTable a = read_run_table(out.file("analytical"));
+  const RunTable b = read_run_table(out.file(second));
 
   nlohmann::ordered_json j;
   j["scenario"] = spec_a.name;

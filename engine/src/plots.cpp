@@ -7,6 +7,8 @@
 #include <stdexcept>
 
 #include "aar/output_dir.hpp"
+#include "aar/run_table.hpp"
+#include "aar/timeseries.hpp"
 
 namespace aar {
 namespace fs = std::filesystem;
@@ -43,8 +45,40 @@ std::vector<PlotSpec> standard_plots() {
   };
 }
 
+namespace {
+
+// A binary time history as CSV text for gnuplot (numbers in their shortest exact form, text cells
+// as they were recorded), written to `file`.
+void write_history_csv(const RunTable& t, const fs::path& file) {
+  std::string out;
+  for (std::size_t c = 0; c < t.names.size(); ++c) {
+    out += (c ? "," : "") + t.names[c];
+  }
+  out += '\n';
+  for (std::size_t r = 0; r < t.rows.size(); ++r) {
+    for (std::size_t c = 0; c < t.names.size(); ++c) {
+      if (c) out += ',';
+      const auto text = t.text.find(static_cast<int>(c));
+      out += text != t.text.end() ? text->second[r] : format_double(t.rows[r][c]);
+    }
+    out += '\n';
+  }
+  write_text_file(file, out);
+}
+
+}  // namespace
+
 std::vector<fs::path> write_plots(const fs::path& run_dir) {
-  const fs::path csv = run_dir / "timeseries.csv";
+  fs::path csv = run_dir / "timeseries.csv";
+  // A binary time history (simulation.output_format: binary): plotted from a CSV copy.
+  fs::path history_copy;
+  if (!fs::exists(csv) && fs::exists(run_dir / "timeseries.json")) {
+    const RunTable t = read_run_table(run_dir);
+    fs::create_directories(run_dir / "plots");
+    history_copy = run_dir / "plots" / ".history.csv";
+    write_history_csv(t, history_copy);
+    csv = history_copy;
+  }
   std::ifstream in(csv);
   if (!in) {
     throw std::runtime_error("cannot read " + csv.string() + " (is " + run_dir.string() +
@@ -127,6 +161,10 @@ std::vector<fs::path> write_plots(const fs::path& run_dir) {
   fs::remove(script_file, ec);
   if (data != csv) {
     fs::remove(data, ec);
+  }
+  if (!history_copy.empty()) {
+    in.close();
+    fs::remove(history_copy, ec);
   }
   if (status != 0) {
     throw std::runtime_error(

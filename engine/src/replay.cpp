@@ -195,7 +195,17 @@ ReplayInfo write_replay(const fs::path& run_dir, const fs::path& out) {
     throw InputError(SourceLocation{out.string(), 0, 0}, "--out", "'" + ext + "'",
                      "a file name ending in .glb or .gltf");
   }
-  const fs::path csv_file = run_dir / "timeseries.csv";
+  // The time history: timeseries.csv (errors name its line) or the binary one (they name the row).
+  const bool text_history =
+      fs::exists(run_dir / "timeseries.csv") || !fs::exists(run_dir / "timeseries.json");
+  const fs::path csv_file = run_dir / (text_history ? "timeseries.csv" : "timeseries.bin");
+  auto at_row = [&](std::size_t r) {
+    return text_history ? SourceLocation{csv_file.string(), static_cast<int>(r) + 2, 0}
+                        : SourceLocation{csv_file.string(), 0, 0};
+  };
+  auto row_key = [&](std::size_t r, const std::string& key) {
+    return text_history ? key : "row " + std::to_string(r) + ": " + key;
+  };
   const fs::path summary_file = run_dir / "summary.json";
   if (!fs::is_directory(run_dir)) {
     throw InputError(SourceLocation{run_dir.string(), 0, 0}, "run folder not found");
@@ -247,14 +257,15 @@ ReplayInfo write_replay(const fs::path& run_dir, const fs::path& out) {
                    "boom_geometry.nominal_retraction_m", &info.notes);
   }
 
-  const Table tab = read_run_csv(csv_file);
+  const Table tab = read_run_table(run_dir);
   const int it = tab.index("t_s");
   if (it < 0) {
-    throw InputError(SourceLocation{csv_file.string(), 1, 0}, "header", "no t_s column",
-                     "a t_s column");
+    throw InputError(SourceLocation{csv_file.string(), text_history ? 1 : 0, 0}, "header",
+                     "no t_s column", "a t_s column");
   }
   if (tab.rows.empty()) {
-    throw InputError(SourceLocation{csv_file.string(), 2, 0}, "no rows: nothing to animate");
+    throw InputError(SourceLocation{csv_file.string(), text_history ? 2 : 0, 0},
+                     "no rows: nothing to animate");
   }
   auto col = [&](const std::string& name) -> int {
     const int i = tab.index(name);
@@ -289,8 +300,8 @@ ReplayInfo write_replay(const fs::path& run_dir, const fs::path& out) {
     };
     const double ti = row[static_cast<std::size_t>(it)];
     if (!std::isfinite(ti) || (!t.empty() && !(ti - t0 > t.back()))) {
-      throw InputError(SourceLocation{csv_file.string(), static_cast<int>(r) + 2, 0}, "t_s",
-                       format_double(ti), "finite times increasing from row to row");
+      throw InputError(at_row(r), row_key(r, "t_s"), format_double(ti),
+                       "finite times increasing from row to row");
     }
     t.push_back(ti - t0);
     const Vec3 p_W_t(v(c_tx, 0), v(c_ty, 0), v(c_tz, 0));
@@ -307,8 +318,8 @@ ReplayInfo write_replay(const fs::path& run_dir, const fs::path& out) {
     for (double q : {p_W_t.x(), p_W_t.y(), p_W_t.z(), p_W_o.x(), p_W_o.y(), p_W_o.z(), theta_b,
                      psi_b, x, tphi, ttheta, tpsi}) {
       if (!std::isfinite(q)) {
-        throw InputError(SourceLocation{csv_file.string(), static_cast<int>(r) + 2, 0},
-                         "a pose column", "a value that is not a finite number", "finite numbers");
+        throw InputError(at_row(r), row_key(r, "a pose column"),
+                         "a value that is not a finite number", "finite numbers");
       }
     }
     p_G_tanker.push_back(R_GW * p_W_t);

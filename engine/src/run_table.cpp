@@ -5,6 +5,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "aar/binary_time_history.hpp"
 #include "aar/input_error.hpp"
 
 namespace aar {
@@ -71,8 +72,11 @@ RunTable read_run_csv(const fs::path& file) {
           throw std::invalid_argument("trailing text");
         }
       } catch (const std::exception&) {
-        // Text columns (a latch state, say) are not animated: keep NaN.
+        // Text columns (a latch state, say) are not animated: keep NaN, and the text aside.
         row.push_back(std::numeric_limits<double>::quiet_NaN());
+        std::vector<std::string>& texts = t.text[static_cast<int>(i)];
+        texts.resize(t.rows.size() + 1);
+        texts.back() = cells[i];
       }
     }
     t.rows.push_back(std::move(row));
@@ -80,7 +84,24 @@ RunTable read_run_csv(const fs::path& file) {
   if (t.names.empty()) {
     throw InputError(SourceLocation{file.string(), 0, 0}, "empty time history (no header)");
   }
+  for (auto& [column, texts] : t.text) {
+    texts.resize(t.rows.size());  // rows after a column's last text cell
+  }
   return t;
+}
+
+RunTable read_run_table(const fs::path& run_dir) {
+  const fs::path csv = run_dir / "timeseries.csv";
+  if (fs::exists(csv)) {
+    return read_run_csv(csv);
+  }
+  const fs::path description = run_dir / "timeseries.json";
+  if (fs::exists(description)) {
+    return read_binary_time_history(description);
+  }
+  throw InputError(SourceLocation{run_dir.string(), 0, 0}, "run folder",
+                   "neither timeseries.csv nor timeseries.json",
+                   "a run's time history (is it a run folder?)");
 }
 
 }  // namespace aar

@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
+#include "aar/binary_time_history.hpp"
 #include "aar/output_dir.hpp"
 #include "aar/output_file.hpp"
 #include "aar/simulation.hpp"
@@ -139,8 +140,14 @@ RunResult run_scenario(const ScenarioSpec& spec, const RunOptions& options) {
   Simulation sim(spec);
   OutputDir out(options.out_dir);
   // The rows go to the staging folder as they are sampled: nothing of the history is kept.
-  OutputFile csv(out.file("timeseries.csv"));
-  sim.series().stream_to(&csv);
+  const bool binary = spec.simulation.output_format == SimulationSpec::OutputFormat::kBinary;
+  const char* const history_file = binary ? "timeseries.bin" : "timeseries.csv";
+  OutputFile history(out.file(history_file));
+  if (binary) {
+    sim.series().stream_binary_to(&history);
+  } else {
+    sim.series().stream_to(&history);
+  }
   World& world = sim.world();
   Recorder recorder(&sim.series(), spec.simulation.physics_rate_hz, spec.simulation.output_rate_hz);
   world.add_observer(&recorder);
@@ -199,7 +206,11 @@ RunResult run_scenario(const ScenarioSpec& spec, const RunOptions& options) {
 
   const auto t_write = Clock::now();
   sim.series().finish_stream();
-  csv.close();
+  history.close();
+  if (binary) {
+    write_text_file(out.file("timeseries.json"),
+                    describe_binary_time_history(sim.series(), history_file).dump(2) + "\n");
+  }
   write_text_file(out.file("events.csv"), sim.events().to_csv());
   nlohmann::ordered_json summary;
   summary["scenario"] = spec.name;
@@ -210,6 +221,7 @@ RunResult run_scenario(const ScenarioSpec& spec, const RunOptions& options) {
   summary["physics_rate_hz"] = spec.simulation.physics_rate_hz;
   summary["output_rate_hz"] = spec.simulation.output_rate_hz;
   summary["output_rows"] = sim.series().rows();
+  summary["timeseries_file"] = binary ? "timeseries.json" : "timeseries.csv";
   summary["output_digits"] = spec.simulation.output_digits == 0
                                  ? nlohmann::ordered_json("shortest")
                                  : nlohmann::ordered_json(spec.simulation.output_digits);

@@ -36,7 +36,18 @@ SimulationSpec read_simulation(const YamlMap& m) {
       s.output_digits = static_cast<int>(v);
     }
   }
-  m.finish({"duration_s", "physics_rate_hz", "output_rate_hz", "random_seed", "output_digits"});
+  if (m.has("output_format")) {
+    const std::string text = m.string("output_format");
+    if (text == "csv") {
+      s.output_format = SimulationSpec::OutputFormat::kCsv;
+    } else if (text == "binary") {
+      s.output_format = SimulationSpec::OutputFormat::kBinary;
+    } else {
+      throw m.error("output_format", "'" + text + "'", "csv or binary");
+    }
+  }
+  m.finish({"duration_s", "physics_rate_hz", "output_rate_hz", "random_seed", "output_digits",
+            "output_format"});
   return s;
 }
 

@@ -1,6 +1,7 @@
 #include "aar/timeseries.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -127,6 +128,7 @@ void TimeSeries::stream_to(OutputFile* sink) {
     throw std::logic_error("TimeSeries: stream_to must come before the first sample");
   }
   sink_ = sink;
+  binary_ = false;
   stream_used_ = 0;
   if (sink_) {
     std::string header;
@@ -134,6 +136,54 @@ void TimeSeries::stream_to(OutputFile* sink) {
     std::memcpy(stream_room(header.size()), header.data(), header.size());
     stream_used_ += header.size();
   }
+}
+
+void TimeSeries::stream_binary_to(OutputFile* sink) {
+  static_assert(std::endian::native == std::endian::little,
+                "the binary time history is little-endian: add a byte swap for this host");
+  static_assert(std::numeric_limits<double>::is_iec559, "the binary time history is IEEE-754");
+  if (rows_ != 0) {
+    throw std::logic_error("TimeSeries: stream_binary_to must come before the first sample");
+  }
+  sink_ = sink;
+  binary_ = sink != nullptr;
+  stream_used_ = 0;
+}
+
+double TimeSeries::code_of(Column& col, const std::string& text) {
+  for (std::size_t i = 0; i < col.codes.size(); ++i) {
+    if (col.codes[i] == text) {
+      return static_cast<double>(i);
+    }
+  }
+  col.codes.push_back(text);
+  return static_cast<double>(col.codes.size() - 1);
+}
+
+void TimeSeries::sample_binary(std::uint64_t* digest) {
+  const std::size_t n = columns_.size();
+  std::uint64_t h = *digest;
+  char* p = stream_room(n * sizeof(double));
+  for (std::size_t c = 0; c < n; ++c) {
+    Column& col = columns_[c];
+    double v;
+    if (col.is_text) {
+      const std::string s = col.text();
+      h = digest_add(h, s);
+      v = code_of(col, s);
+    } else {
+      v = col.numeric();
+      update(col.stats, v);
+      h = digest_number(h, v);
+    }
+    std::memcpy(p, &v, sizeof v);
+    p += sizeof v;
+  }
+  stream_used_ = static_cast<std::size_t>(p - stream_buf_.get());
+  if (stream_used_ >= kStreamChunkBytes) {
+    flush_stream();
+  }
+  *digest = h;
 }
 
 void TimeSeries::flush_stream() {
@@ -184,7 +234,9 @@ void TimeSeries::sample() {
   const std::size_t n = columns_.size();
   const int digits = digits_;
   std::uint64_t h = digest_;
-  if (sink_) {
+  if (binary_) {
+    sample_binary(&h);
+  } else if (sink_) {
     // Room for every number and its separator; a text column asks for its own.
     const std::size_t row_bytes = numeric_columns_ * (kShortestDoubleMaxChars + 1) + 1;
     char* p = stream_room(row_bytes);
@@ -193,6 +245,7 @@ void TimeSeries::sample() {
       if (col.is_text) {
         const std::string s = col.text();
         h = digest_add(h, s);
+        code_of(col, s);
         stream_used_ = static_cast<std::size_t>(p - stream_buf_.get());
         p = stream_room(s.size() + 1 + row_bytes);
         std::memcpy(p, s.data(), s.size());
@@ -219,6 +272,7 @@ void TimeSeries::sample() {
       if (col.is_text) {
         text_[c].push_back(col.text());
         h = digest_add(h, text_[c].back());
+        code_of(col, text_[c].back());
         numeric_[c].push_back(std::numeric_limits<double>::quiet_NaN());
       } else {
         const double v = col.numeric();

@@ -387,6 +387,8 @@ TEST(Scenarios, BadInputIsRefusedBeforeAnythingRuns) {
        "bad.yaml:3:18: simulation.output_digits: found 18, expected a whole number"},
       {"output digits not whole", true, "simulation:\n  output_digits: 6.5\n",
        "bad.yaml:3:18: simulation.output_digits: found 6.5, expected a whole number"},
+      {"unknown output format", true, "simulation:\n  output_format: hdf5\n",
+       "bad.yaml:3:18: simulation.output_format: found 'hdf5', expected csv or binary"},
       {"inconsistent units", true, "tanker:\n  speed_kt: 280\n",
        "tanker.speed_kt: found unknown key 'speed_kt'"},
       {"bad boom value", true, "boom:\n  K_x_N_per_m: -5\n",

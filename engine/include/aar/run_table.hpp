@@ -1,9 +1,10 @@
 #pragma once
 /// @file run_table.hpp
-/// A run's timeseries.csv read back (boomsim replay, compare): the header names and the rows as
-/// numbers (text cells such as the latch state become NaN).
+/// A run's time history read back (boomsim replay, plot, compare): the header names and the rows
+/// as numbers (text cells such as the latch state become NaN; their texts are in `text`).
 
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -12,6 +13,9 @@ namespace aar {
 struct RunTable {
   std::vector<std::string> names;
   std::vector<std::vector<double>> rows;
+  /// The text cells by column index: for each row the cell's text ("" where the cell was a
+  /// number). Only columns with a text cell have an entry.
+  std::map<int, std::vector<std::string>> text;
   /// Column index by name, or -1.
   int index(const std::string& n) const;
   /// A whole column by name (empty if absent).
@@ -20,5 +24,10 @@ struct RunTable {
 
 /// Reads a timeseries.csv; throws InputError (file, line) on a missing file or a ragged row.
 RunTable read_run_csv(const std::filesystem::path& file);
+
+/// The time history of a run folder: timeseries.csv if there is one, else the binary time history
+/// (timeseries.json and timeseries.bin, aar/binary_time_history.hpp). Throws InputError naming
+/// the folder if it has neither.
+RunTable read_run_table(const std::filesystem::path& run_dir);
 
 }  // namespace aar

@@ -30,6 +30,10 @@ struct SimulationSpec {
   /// for the shortest text that reads back to the same double.
   int output_digits = kDefaultOutputDigits;
   static constexpr int kDefaultOutputDigits = 10;
+  /// The time history's form: timeseries.csv (text), or timeseries.bin with its description
+  /// timeseries.json (binary: every value's 64 bits, a fraction of the text's cost to write).
+  enum class OutputFormat { kCsv, kBinary };
+  OutputFormat output_format = OutputFormat::kCsv;
 };
 
 /// Switches for each contribution (all on by default).

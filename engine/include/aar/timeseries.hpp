@@ -7,9 +7,10 @@
 /// bits of every sample, whatever the text shows of them.
 ///
 /// Two ways to record: by default every row is kept in memory (values(), to_csv()); a run instead
-/// streams each row as CSV text to a file as it is sampled (stream_to()), so that the history never
-/// has to be held, and keeps only running statistics of each column (stats()). Both give the same
-/// CSV bytes.
+/// streams each row to a file as it is sampled, so that the history never has to be held, and
+/// keeps only running statistics of each column (stats()). The stream is CSV text (stream_to(),
+/// the same bytes as to_csv()) or the binary time history (stream_binary_to(): each row as its
+/// columns' float64 values, little-endian, a text column as the code of its text, codes()).
 
 #include <cstdint>
 #include <functional>
@@ -51,6 +52,18 @@ class TimeSeries {
   /// instead of keeping the rows in memory. Before the first sample; `sink` must outlive the
   /// series or the call to finish_stream(), which writes out what is still buffered.
   void stream_to(OutputFile* sink);
+  /// The same, as the binary time history: per row, every column's value as a little-endian
+  /// IEEE-754 double, in column order, nothing between rows and no header (names(), codes() and
+  /// rows() describe it). A text column's value is the index of its text in codes(column), the
+  /// texts numbered in the order they first appear. Before the first sample.
+  void stream_binary_to(OutputFile* sink);
+  /// Whether rows are streamed as binary (stream_binary_to).
+  bool streams_binary() const { return binary_; }
+  /// The texts of a text column in the order of their codes (empty for a numeric column; kept in
+  /// every mode).
+  const std::vector<std::string>& codes(int column) const { return columns_[column].codes; }
+  /// Whether a column holds text (add_text_column).
+  bool is_text(int column) const { return columns_[column].is_text; }
   /// Writes the rows still buffered to the sink of stream_to() (nothing without one).
   void finish_stream();
   /// Samples every column now and records (or streams) a row.
@@ -86,7 +99,11 @@ class TimeSeries {
     bool is_text = false;
     ColumnStats stats;
     LastText last;
+    std::vector<std::string> codes;  // a text column's texts, in the order they first appeared
   };
+  // The code of `text` in a text column (a new code if it is new).
+  static double code_of(Column& col, const std::string& text);
+  void sample_binary(std::uint64_t* digest);
   void add_name(std::string name);
   void append_header(std::string& out) const;
   // Makes room for `bytes` more characters in the stream buffer (writing out what it holds if
@@ -110,6 +127,7 @@ class TimeSeries {
   // Streaming (stream_to): CSV text not yet handed to the sink, in a plain buffer that numbers
   // are formatted straight into (one room check per row, not per number).
   OutputFile* sink_ = nullptr;
+  bool binary_ = false;
   std::unique_ptr<char[]> stream_buf_;
   std::size_t stream_capacity_ = 0;
   std::size_t stream_used_ = 0;
