@@ -245,7 +245,6 @@ void TimeSeries::sample() {
       if (col.is_text) {
         const std::string s = col.text();
         h = digest_add(h, s);
-        code_of(col, s);
         stream_used_ = static_cast<std::size_t>(p - stream_buf_.get());
         p = stream_room(s.size() + 1 + row_bytes);
         std::memcpy(p, s.data(), s.size());
@@ -272,7 +271,6 @@ void TimeSeries::sample() {
       if (col.is_text) {
         text_[c].push_back(col.text());
         h = digest_add(h, text_[c].back());
-        code_of(col, text_[c].back());
         numeric_[c].push_back(std::numeric_limits<double>::quiet_NaN());
       } else {
         const double v = col.numeric();

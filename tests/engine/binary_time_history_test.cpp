@@ -115,7 +115,7 @@ TEST(BinaryTimeHistory, DigestAndStatisticsAreThoseOfTheCsvStream) {
     EXPECT_EQ(bits(bin.stats(c).min), bits(text.stats(c).min));
     EXPECT_EQ(bits(bin.stats(c).max), bits(text.stats(c).max));
   }
-  EXPECT_EQ(text.codes(1), bin.codes(1));
+  EXPECT_TRUE(text.codes(1).empty());  // codes are the binary stream's
 }
 
 TEST(BinaryTimeHistory, ReadsBackEveryValueAndText) {

@@ -59,8 +59,8 @@ class TimeSeries {
   void stream_binary_to(OutputFile* sink);
   /// Whether rows are streamed as binary (stream_binary_to).
   bool streams_binary() const { return binary_; }
-  /// The texts of a text column in the order of their codes (empty for a numeric column; kept in
-  /// every mode).
+  /// The texts of a text column in the order of their codes, while streaming binary (empty for a
+  /// numeric column, and in the other modes).
   const std::vector<std::string>& codes(int column) const { return columns_[column].codes; }
   /// Whether a column holds text (add_text_column).
   bool is_text(int column) const { return columns_[column].is_text; }
