@@ -5,6 +5,7 @@
 #include <cmath>
 #include <random>
 
+#include "aar/boom/analytical_boom_action.hpp"
 #include "aar/boom/boom_collision.hpp"
 #include "aar/boom/boom_loads.hpp"
 #include "aar/boom_pose.hpp"
@@ -43,11 +44,7 @@ TEST(BoomStrikePose, TheMeshsNozzleIsAtTheLatchedUarrsi) {
     g.nominal_azimuth_rad = azimuth0_deg * kDeg;
     for (double psi_deg : {-5.0, 0.0, 5.0}) {
       for (double theta_deg : {-4.0, 3.0}) {
-        TankerKinematics t;
-        t.p_W_m = T.p_W_m;
-        t.v_W_mps = T.v_W_mps;
-        t.R_W_TB = T.R_W_TB;
-        t.w_TB_radps = T.w_TB_radps;
+        const TankerKinematics t = to_kinematics(T);
         OwnshipKinematics o;
         o.R_W_OB = T.R_W_TB * AngleAxisd(0.05, Vec3::UnitY()).toRotationMatrix();
         const Vec3 p_TB_u =
