@@ -22,6 +22,7 @@ RigidBody::RigidBody(const MassProperties& mp, const RigidBodyState& initial,
     : mp_(mp), pa_(principal_axes(mp.inertia_OB())), J_OB_(mp.inertia_OB()), gyro_(gyro) {
   validate(mp_);
   J_OB_inv_ = J_OB_.inverse();
+  I_P_inv_ = pa_.I_P_kgm2.cwiseInverse();
   shape_ = shape ? std::move(shape) : std::make_unique<btSphereShape>(0.5);
   btRigidBody::btRigidBodyConstructionInfo info(mp_.mass_kg, nullptr, shape_.get(),
                                                 to_bt(pa_.I_P_kgm2));
@@ -172,17 +173,20 @@ void RigidBody::apply_gyroscopic_midpoint(double h_s) {
   // wm = (w0 + w1) / 2, solved by fixed-point iteration (contraction ~ h |w| cond(J), about 1e-2
   // for an aircraft at 240 Hz, so four iterations reach rounding). Bullet then integrates
   // w1 = w0 + h J^-1 (M + T) with T = -wm x J wm, which is exactly the midpoint step.
-  // w_OB(), M_OB_total() and apply_moment_OB() with the attitude looked up once (same bits).
-  const Mat3 R = R_W_OB();
-  const Vec3 w0 = R.transpose() * to_eigen(body_->getAngularVelocity());
-  const Vec3 M = R.transpose() * to_eigen(body_->getTotalTorque());
+  // Worked in the principal axes P (Bullet's body frame, R_W_P its basis), where J is diagonal:
+  // the same equations as in OB (a rotation of both sides), with elementwise products for J and
+  // J^-1 instead of matrix products.
+  const btMatrix3x3& R_W_P = body_->getCenterOfMassTransform().getBasis();
+  const Vec3 w0 = to_eigen(body_->getAngularVelocity() * R_W_P);  // R_W_P^T w_W
+  const Vec3 M = to_eigen(body_->getTotalTorque() * R_W_P);
+  const Vec3& I = pa_.I_P_kgm2;
   Vec3 w1 = w0;
   for (int i = 0; i < 4; ++i) {
     const Vec3 wm = 0.5 * (w0 + w1);
-    w1 = w0 + h_s * (J_OB_inv_ * (M - wm.cross(J_OB_ * wm)));
+    w1 = w0 + h_s * (M - wm.cross(I.cwiseProduct(wm))).cwiseProduct(I_P_inv_);
   }
   const Vec3 wm = 0.5 * (w0 + w1);
-  body_->applyTorque(to_bt(R * Vec3(-wm.cross(J_OB_ * wm))));
+  body_->applyTorque(R_W_P * to_bt(Vec3(-wm.cross(I.cwiseProduct(wm)))));
 }
 
 }  // namespace aar

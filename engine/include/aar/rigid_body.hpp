@@ -110,6 +110,7 @@ class RigidBody {
   PrincipalAxes pa_;
   Mat3 J_OB_;
   Mat3 J_OB_inv_;
+  Vec3 I_P_inv_;  // 1 / principal moments (J^-1 in P)
   GyroscopicTerm gyro_;
   std::unique_ptr<btCollisionShape> shape_;
   std::unique_ptr<btRigidBody> body_;
