@@ -63,7 +63,7 @@ const RigidBodyState& RigidBody::state_ref() const {
   }
   if (!same) {
     // w_OB() with the attitude looked up once (the same product, so the same bits).
-    const Mat3 R = R_W_OB();
+    const Mat3& R = R_W_OB();
     state_cached_ = {p_W(), v_W(), R, R.transpose() * to_eigen(body_->getAngularVelocity())};
     for (int i = 0; i < 6; ++i) {
       for (int j = 0; j < 3; ++j) {
@@ -81,7 +81,7 @@ Vec3 RigidBody::p_W() const {
 Vec3 RigidBody::v_W() const {
   return to_eigen(body_->getLinearVelocity());
 }
-Mat3 RigidBody::R_W_OB() const {
+const Mat3& RigidBody::R_W_OB() const {
   const btMatrix3x3& basis = body_->getCenterOfMassTransform().getBasis();
   // Compared bit for bit (+0 and -0, or two NaNs, must not be taken for each other), one 64-bit
   // word per element: no call, no wide reload of narrow stores.
@@ -146,7 +146,7 @@ void RigidBody::set_state(const RigidBodyState& s) {
 }
 
 void RigidBody::apply_force_OB(const Vec3& F_OB, const Vec3& p_OB_point) {
-  const Mat3 R = R_W_OB();
+  const Mat3& R = R_W_OB();
   body_->applyForce(to_bt(R * F_OB), to_bt(R * p_OB_point));
 }
 void RigidBody::apply_force_OB(const Vec3& F_OB) {
@@ -160,7 +160,7 @@ void RigidBody::apply_moment_OB(const Vec3& M_OB) {
 }
 
 void RigidBody::apply_wrench_OB(const Vec3& F_OB, const Vec3& M_OB) {
-  const Mat3 R = R_W_OB();
+  const Mat3& R = R_W_OB();
   body_->applyCentralForce(to_bt(R * F_OB));
   body_->applyTorque(to_bt(R * M_OB));
 }

@@ -61,9 +61,11 @@ class RigidBody {
   /// The same as state(), without the copy: valid until the body's next state change or the
   /// next read-out (whichever comes first).
   const RigidBodyState& state_ref() const;
-  Vec3 p_W() const;        ///< CG position [m], W
-  Vec3 v_W() const;        ///< CG velocity [m/s], W
-  Mat3 R_W_OB() const;     ///< attitude
+  Vec3 p_W() const;  ///< CG position [m], W
+  Vec3 v_W() const;  ///< CG velocity [m/s], W
+  /// Attitude. The matrix the body keeps for its current pose: the reference changes with the
+  /// body (copy it to keep an attitude).
+  const Mat3& R_W_OB() const;
   Euler321 euler() const;  ///< 3-2-1 attitude angles relative to W [rad]
   Vec3 w_OB() const;       ///< body rates [rad/s]
   Vec3 v_OB() const;       ///< CG velocity in OB components [m/s]
