@@ -60,31 +60,41 @@ WakeSampler::WakeSampler(std::vector<WakeSamplePoint> points) : points_(std::mov
 }
 
 WakeLoads WakeSampler::fit(const Vec3* v_OB, std::size_t n) const noexcept {
+  return fit_in(v_OB, n, nullptr);
+}
+
+WakeLoads WakeSampler::fit_in(const Vec3* v, std::size_t n, const Mat3* R_OB_F) const noexcept {
   // c (4 x 3) = pinv (4 x n) * V (n x 3): row 0 is v0^T, rows 1..3 are d v^T / d(x, y, z).
   Eigen::Matrix<double, 4, 3> c = Eigen::Matrix<double, 4, 3>::Zero();
   for (std::size_t i = 0; i < n; ++i) {
-    c += pinv_.col(static_cast<Eigen::Index>(i)) * v_OB[i].transpose();
+    c += pinv_.col(static_cast<Eigen::Index>(i)) * v[i].transpose();
   }
   WakeLoads L;
   L.v_OB_wake_mps = c.row(0).transpose();
   L.dv_dr_OB_per_s = c.bottomRows<3>().transpose();  // G(i, j) = d v_i / d r_j
+  if (R_OB_F) {
+    // Samples in F: the fit is linear in them, so the fit of the OB samples R v_i is R times
+    // this one's mean and R times its gradient (c_OB = c_F R^T).
+    L.v_OB_wake_mps = *R_OB_F * L.v_OB_wake_mps;
+    L.dv_dr_OB_per_s = *R_OB_F * L.dv_dr_OB_per_s;
+  }
   L.w_OB_wake_radps = wake_equivalent_rates(L.dv_dr_OB_per_s);
   return L;
 }
 
 WakeLoads WakeSampler::sample(const WakeField& field, const TankerState& tanker,
                               const RigidBodyState& ownship, Vec3* v_OB_samples) const noexcept {
-  std::array<Vec3, kMaxPoints> v;
+  std::array<Vec3, kMaxPoints> v_TB;
   const Mat3 R_TB_W = tanker.R_W_TB.transpose();
   const Mat3 R_TB_OB = R_TB_W * ownship.R_W_OB;
   const Mat3 R_OB_TB = R_TB_OB.transpose();
   const Vec3 p_TB_cg = R_TB_W * (ownship.p_W_m - tanker.p_W_m);
   for (std::size_t i = 0; i < points_.size(); ++i) {
-    const Vec3 p_TB = p_TB_cg + R_TB_OB * points_[i].p_OB_m;
-    v[i] = R_OB_TB * field.velocity_TB(p_TB);
-    if (v_OB_samples) v_OB_samples[i] = v[i];
+    v_TB[i] = field.velocity_TB(p_TB_cg + R_TB_OB * points_[i].p_OB_m);
+    if (v_OB_samples) v_OB_samples[i] = R_OB_TB * v_TB[i];
   }
-  return fit(v.data(), points_.size());
+  // Fitted in TB and turned into OB once, not sample by sample.
+  return fit_in(v_TB.data(), points_.size(), &R_OB_TB);
 }
 
 WakeAction::WakeAction(const WakeField& field, const WakeSampler& sampler, const RigidBody& ownship,
@@ -98,7 +108,7 @@ WakeAction::WakeAction(const WakeField& field, const WakeSampler& sampler, const
 }
 
 void WakeAction::apply(const SubstepContext& ctx) {
-  last_ = sampler_.sample(field_, tanker_at_(ctx.t_s), ownship_.state_ref(), samples_.data());
+  last_ = sampler_.sample(field_, tanker_at_(ctx.t_s), ownship_.state_ref());
   airflow_->v_OB_wake_mps = last_.v_OB_wake_mps;
   airflow_->w_OB_wake_radps = last_.w_OB_wake_radps;
 }

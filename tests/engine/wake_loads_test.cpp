@@ -96,6 +96,36 @@ TEST(WakeLoads, AnalyticLinearFieldGivesTheExactMeanAndRatesAtAnyAttitude) {
   EXPECT_NEAR(L.w_OB_wake_radps.z(), -G(0, 1), 1e-14);  // r = -du/dy
 }
 
+TEST(WakeLoads, FittingInTankerAxesThenTurningIsFittingTheTurnedSamples) {
+  // sample() fits the samples in TB and turns the mean and the gradient into OB once; the fit is
+  // linear in the samples, so that is fit() of the samples turned into OB one by one. A field that
+  // is not affine (so that the fit's residual is not zero) and two attitudes far apart.
+  WakeTable t;
+  for (double x = -140; x <= 0; x += 10) t.x_m.push_back(x);
+  for (double y = -50; y <= 50; y += 10) t.y_m.push_back(y);
+  for (double z = -30; z <= 40; z += 10) t.z_m.push_back(z);
+  for (double x : t.x_m)
+    for (double y : t.y_m)
+      for (double z : t.z_m)
+        t.v_TB_mps.push_back(
+            Vec3(std::sin(0.05 * y), 0.3 * std::cos(0.04 * x + 0.02 * z), 2.0 + 1e-3 * x * y));
+  const WakeField field(t, 50.0);
+  const WakeSampler s(points());
+  TankerState tanker;
+  tanker.p_W_m = Vec3(500, 200, -7620);
+  tanker.R_W_TB = rotation_W_from_euler(0.4, 0.0, 0.3);
+  RigidBodyState own;
+  own.p_W_m = tanker.p_W_point(Vec3(-52, 4, 8));
+  own.R_W_OB = rotation_W_from_euler(-0.9, 0.2, -0.4);
+  std::vector<Vec3> v_OB(s.points().size());
+  const WakeLoads L = s.sample(field, tanker, own, v_OB.data());
+  const WakeLoads ref = s.fit(v_OB.data(), v_OB.size());
+  EXPECT_LT((L.v_OB_wake_mps - ref.v_OB_wake_mps).norm(), 1e-14 * ref.v_OB_wake_mps.norm());
+  EXPECT_LT((L.dv_dr_OB_per_s - ref.dv_dr_OB_per_s).norm(), 1e-14 * ref.dv_dr_OB_per_s.norm());
+  EXPECT_LT((L.w_OB_wake_radps - ref.w_OB_wake_radps).norm(), 1e-14 * ref.dv_dr_OB_per_s.norm());
+  EXPECT_GT(ref.dv_dr_OB_per_s.norm(), 1e-3);  // a gradient worth comparing
+}
+
 TEST(WakeLoads, PointsInOnePlaneAreEnoughButALineIsNot) {
   // Nose, tail and tips only (all z = 0): x and y gradients are determined.
   std::vector<WakeSamplePoint> flat = {{"nose", Vec3(16, 0, 0)},

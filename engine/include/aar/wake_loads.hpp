@@ -68,6 +68,8 @@ class WakeSampler {
                    Vec3* v_OB_samples = nullptr) const noexcept;
 
  private:
+  // fit() of samples v in a frame F; with R_OB_F, the loads turned into OB.
+  WakeLoads fit_in(const Vec3* v, std::size_t n, const Mat3* R_OB_F) const noexcept;
   std::vector<WakeSamplePoint> points_;
   Eigen::Matrix<double, 4, Eigen::Dynamic> pinv_;  ///< rows: v0, d/dx, d/dy, d/dz weights
 };
@@ -85,9 +87,8 @@ class WakeAction : public Action {
   void apply(const SubstepContext& ctx) override;
   std::string_view name() const override { return "wake"; }
 
-  /// The loads of the latest substep, and its samples (points() order).
+  /// The loads of the latest substep.
   const WakeLoads& last() const { return last_; }
-  const std::array<Vec3, WakeSampler::kMaxPoints>& last_samples() const { return samples_; }
 
  private:
   const WakeField& field_;
@@ -96,7 +97,6 @@ class WakeAction : public Action {
   TankerStateAt tanker_at_;
   Airflow* airflow_;
   WakeLoads last_;
-  std::array<Vec3, WakeSampler::kMaxPoints> samples_{};
 };
 
 }  // namespace aar
