@@ -30,6 +30,11 @@ WakeField::WakeField(WakeTable table, double fade_distance_m)
     }
     uniform_[a] = uniform;
     inv_step_[a] = 1.0 / step;
+    // Each cell's inverse width, so that a look-up multiplies where it would divide.
+    inv_width_[a].resize(ax.size() - 1);
+    for (std::size_t i = 0; i + 1 < ax.size(); ++i) {
+      inv_width_[a][i] = 1.0 / (ax[i + 1] - ax[i]);
+    }
   }
   if (table_.v_TB_mps.size() != table_.node_count()) {
     throw std::invalid_argument("WakeField: data size does not match the axes");
@@ -63,8 +68,8 @@ namespace {
 // Cell index i (0 <= i <= n - 2) and fraction f in [0, 1] of coordinate c on an axis with n nodes
 // `ax` (uniform: located in O(1) with inv_step, then corrected across a node). Inlined into
 // interpolate_TB: three calls per look-up, six look-ups per substep.
-inline void locate_on(const double* ax, std::size_t n, bool uniform, double inv_step, double c,
-                      std::size_t* i, double* f) noexcept {
+inline void locate_on(const double* ax, const double* inv_width, std::size_t n, bool uniform,
+                      double inv_step, double c, std::size_t* i, double* f) noexcept {
   const std::size_t last_cell = n - 2;
   std::size_t k;
   if (!std::isfinite(c)) {
@@ -81,7 +86,9 @@ inline void locate_on(const double* ax, std::size_t n, bool uniform, double inv_
     k = u == 0 ? 0 : std::min(u - 1, last_cell);
   }
   *i = k;
-  *f = std::clamp((c - ax[k]) / (ax[k + 1] - ax[k]), 0.0, 1.0);
+  // A product by the cell's inverse width, within an ulp of the quotient; at or past the cell's
+  // upper node exactly 1 (w * (1 / w) is not always 1), so that the nodes give the table's values.
+  *f = c >= ax[k + 1] ? 1.0 : std::clamp((c - ax[k]) * inv_width[k], 0.0, 1.0);
 }
 }  // namespace
 
@@ -89,9 +96,12 @@ Vec3 WakeField::interpolate_TB(const Vec3& p_TB) const noexcept {
   std::size_t ix, iy, iz;
   double fx, fy, fz;
   const std::size_t nx = table_.x_m.size(), ny = table_.y_m.size(), nz = table_.z_m.size();
-  locate_on(table_.x_m.data(), nx, uniform_[0], inv_step_[0], p_TB.x(), &ix, &fx);
-  locate_on(table_.y_m.data(), ny, uniform_[1], inv_step_[1], p_TB.y(), &iy, &fy);
-  locate_on(table_.z_m.data(), nz, uniform_[2], inv_step_[2], p_TB.z(), &iz, &fz);
+  locate_on(table_.x_m.data(), inv_width_[0].data(), nx, uniform_[0], inv_step_[0], p_TB.x(), &ix,
+            &fx);
+  locate_on(table_.y_m.data(), inv_width_[1].data(), ny, uniform_[1], inv_step_[1], p_TB.y(), &iy,
+            &fy);
+  locate_on(table_.z_m.data(), inv_width_[2].data(), nz, uniform_[2], inv_step_[2], p_TB.z(), &iz,
+            &fz);
   const std::size_t ny_nz = ny * nz;
   const Vec3* v = table_.v_TB_mps.data() + table_.index(ix, iy, iz);
   // Corners: offsets along x (ny*nz), y (nz), z (1).

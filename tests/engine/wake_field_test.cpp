@@ -49,7 +49,8 @@ TEST(WakeField, ReproducesAnAffineFieldExactlyOnUniformAndNonUniformGrids) {
 }
 
 TEST(WakeField, EqualsTheTableAtTheNodes) {
-  WakeTable t = affine_table({0, 1, 3, 6}, {-2, 0, 2}, {0, 5}, kA, gradient());
+  // Cells whose width times its inverse is not 1 in floating point (49, 0.1) included.
+  WakeTable t = affine_table({0, 1, 3, 52}, {-2, 0, 0.1}, {0, 5}, kA, gradient());
   std::mt19937 rng(3);
   std::normal_distribution<double> n(0, 1);
   for (Vec3& v : t.v_TB_mps) v = Vec3(n(rng), n(rng), n(rng));  // not affine any more

@@ -48,6 +48,7 @@ class WakeField {
   Vec3 lo_, hi_;
   std::array<bool, 3> uniform_{};
   std::array<double, 3> inv_step_{};
+  std::array<std::vector<double>, 3> inv_width_;  // 1 / (ax[i + 1] - ax[i]) per axis
   Vec3 max_gradient_ = Vec3::Zero();
   double max_component_ = 0.0;
 };
