@@ -59,16 +59,22 @@ TEST(WakeLoads, LocalAngleOfAttackChangeAtTheTipsMatchesTheEquivalentRollRate) {
   EXPECT_NEAR(tip_velocity_rel_air_wake.z(), tip_velocity_rel_air_rate.z(), 1e-15);
 }
 
-// A table of the affine field v_TB = a + B p_TB covering the approach region.
-WakeField affine_field(const Vec3& a, const Mat3& B) {
+// A table of the field v_TB(p_TB) covering the approach region, every 10 m.
+template <class Field>
+WakeField tabulated(Field v_TB) {
   WakeTable t;
   for (double x = -140; x <= 0; x += 10) t.x_m.push_back(x);
   for (double y = -50; y <= 50; y += 10) t.y_m.push_back(y);
   for (double z = -30; z <= 40; z += 10) t.z_m.push_back(z);
   for (double x : t.x_m)
     for (double y : t.y_m)
-      for (double z : t.z_m) t.v_TB_mps.push_back(a + B * Vec3(x, y, z));
+      for (double z : t.z_m) t.v_TB_mps.push_back(v_TB(Vec3(x, y, z)));
   return WakeField(t, 50.0);
+}
+
+// The affine field v_TB = a + B p_TB.
+WakeField affine_field(const Vec3& a, const Mat3& B) {
+  return tabulated([&](const Vec3& p) { return Vec3(a + B * p); });
 }
 
 TEST(WakeLoads, AnalyticLinearFieldGivesTheExactMeanAndRatesAtAnyAttitude) {
@@ -100,16 +106,10 @@ TEST(WakeLoads, FittingInTankerAxesThenTurningIsFittingTheTurnedSamples) {
   // sample() fits the samples in TB and turns the mean and the gradient into OB once; the fit is
   // linear in the samples, so that is fit() of the samples turned into OB one by one. A field that
   // is not affine (so that the fit's residual is not zero) and two attitudes far apart.
-  WakeTable t;
-  for (double x = -140; x <= 0; x += 10) t.x_m.push_back(x);
-  for (double y = -50; y <= 50; y += 10) t.y_m.push_back(y);
-  for (double z = -30; z <= 40; z += 10) t.z_m.push_back(z);
-  for (double x : t.x_m)
-    for (double y : t.y_m)
-      for (double z : t.z_m)
-        t.v_TB_mps.push_back(
-            Vec3(std::sin(0.05 * y), 0.3 * std::cos(0.04 * x + 0.02 * z), 2.0 + 1e-3 * x * y));
-  const WakeField field(t, 50.0);
+  const WakeField field = tabulated([](const Vec3& p) {
+    return Vec3(std::sin(0.05 * p.y()), 0.3 * std::cos(0.04 * p.x() + 0.02 * p.z()),
+                2.0 + 1e-3 * p.x() * p.y());
+  });
   const WakeSampler s(points());
   TankerState tanker;
   tanker.p_W_m = Vec3(500, 200, -7620);
