@@ -129,6 +129,11 @@ RunTable read_binary_time_history(const fs::path& description_file) {
                          std::to_string(n) + " columns x 8, as " +
                          description_file.filename().string() + " says)");
   }
+  t.file = data_file;
+  t.text_file = false;
+  for (std::size_t c = 0; c < n; ++c) {
+    if (codes[c]) t.text[static_cast<int>(c)].resize(rows);
+  }
   std::vector<double> row(n);
   t.rows.reserve(rows);
   for (std::size_t r = 0; r < rows; ++r) {
@@ -151,9 +156,7 @@ RunTable read_binary_time_history(const fs::path& description_file) {
                          "a code with a text in " + description_file.filename().string() +
                              " (0 to " + std::to_string(list.size()) + " - 1)");
       }
-      std::vector<std::string>& texts = t.text[static_cast<int>(c)];
-      texts.resize(rows);
-      texts[r] = list[static_cast<std::size_t>(code)].get<std::string>();
+      t.text[static_cast<int>(c)][r] = list[static_cast<std::size_t>(code)].get<std::string>();
       row[c] = std::numeric_limits<double>::quiet_NaN();
     }
     t.rows.push_back(row);

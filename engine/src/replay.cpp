@@ -195,17 +195,6 @@ ReplayInfo write_replay(const fs::path& run_dir, const fs::path& out) {
     throw InputError(SourceLocation{out.string(), 0, 0}, "--out", "'" + ext + "'",
                      "a file name ending in .glb or .gltf");
   }
-  // The time history: timeseries.csv (errors name its line) or the binary one (they name the row).
-  const bool text_history =
-      fs::exists(run_dir / "timeseries.csv") || !fs::exists(run_dir / "timeseries.json");
-  const fs::path csv_file = run_dir / (text_history ? "timeseries.csv" : "timeseries.bin");
-  auto at_row = [&](std::size_t r) {
-    return text_history ? SourceLocation{csv_file.string(), static_cast<int>(r) + 2, 0}
-                        : SourceLocation{csv_file.string(), 0, 0};
-  };
-  auto row_key = [&](std::size_t r, const std::string& key) {
-    return text_history ? key : "row " + std::to_string(r) + ": " + key;
-  };
   const fs::path summary_file = run_dir / "summary.json";
   if (!fs::is_directory(run_dir)) {
     throw InputError(SourceLocation{run_dir.string(), 0, 0}, "run folder not found");
@@ -258,13 +247,22 @@ ReplayInfo write_replay(const fs::path& run_dir, const fs::path& out) {
   }
 
   const Table tab = read_run_table(run_dir);
+  // Errors name the time history's line (timeseries.csv) or its row (the binary one).
+  const bool text_history = tab.text_file;
+  const std::string history_file = tab.file.string();
+  auto at_row = [&](std::size_t r) {
+    return SourceLocation{history_file, text_history ? static_cast<int>(r) + 2 : 0, 0};
+  };
+  auto row_key = [&](std::size_t r, const std::string& key) {
+    return text_history ? key : "row " + std::to_string(r) + ": " + key;
+  };
   const int it = tab.index("t_s");
   if (it < 0) {
-    throw InputError(SourceLocation{csv_file.string(), text_history ? 1 : 0, 0}, "header",
+    throw InputError(SourceLocation{history_file, text_history ? 1 : 0, 0}, "header",
                      "no t_s column", "a t_s column");
   }
   if (tab.rows.empty()) {
-    throw InputError(SourceLocation{csv_file.string(), text_history ? 2 : 0, 0},
+    throw InputError(SourceLocation{history_file, text_history ? 2 : 0, 0},
                      "no rows: nothing to animate");
   }
   auto col = [&](const std::string& name) -> int {

@@ -39,6 +39,7 @@ RunTable read_run_csv(const fs::path& file) {
     throw InputError(SourceLocation{file.string(), 0, 0}, "cannot open the run's time history");
   }
   RunTable t;
+  t.file = file;
   std::string line;
   int line_no = 0;
   while (std::getline(in, line)) {

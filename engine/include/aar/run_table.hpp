@@ -16,6 +16,10 @@ struct RunTable {
   /// The text cells by column index: for each row the cell's text ("" where the cell was a
   /// number). Only columns with a text cell have an entry.
   std::map<int, std::vector<std::string>> text;
+  /// The file the rows were read from: a timeseries.csv (text_file; row r is on its line r + 2)
+  /// or a binary time history's timeseries.bin.
+  std::filesystem::path file;
+  bool text_file = true;
   /// Column index by name, or -1.
   int index(const std::string& n) const;
   /// A whole column by name (empty if absent).
