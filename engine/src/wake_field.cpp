@@ -92,18 +92,24 @@ inline void locate_on(const double* ax, const double* inv_width, std::size_t n, 
 }
 }  // namespace
 
-Vec3 WakeField::interpolate_TB(const Vec3& p_TB) const noexcept {
+inline WakeField::Cell WakeField::cell_of(const Vec3& p_TB) const noexcept {
+  Cell cell;
   std::size_t ix, iy, iz;
-  double fx, fy, fz;
   const std::size_t nx = table_.x_m.size(), ny = table_.y_m.size(), nz = table_.z_m.size();
   locate_on(table_.x_m.data(), inv_width_[0].data(), nx, uniform_[0], inv_step_[0], p_TB.x(), &ix,
-            &fx);
+            &cell.fx);
   locate_on(table_.y_m.data(), inv_width_[1].data(), ny, uniform_[1], inv_step_[1], p_TB.y(), &iy,
-            &fy);
+            &cell.fy);
   locate_on(table_.z_m.data(), inv_width_[2].data(), nz, uniform_[2], inv_step_[2], p_TB.z(), &iz,
-            &fz);
-  const std::size_t ny_nz = ny * nz;
-  const Vec3* v = table_.v_TB_mps.data() + table_.index(ix, iy, iz);
+            &cell.fz);
+  cell.v = table_.v_TB_mps.data() + table_.index(ix, iy, iz);
+  return cell;
+}
+
+inline Vec3 WakeField::blend(const Cell& cell) const noexcept {
+  const std::size_t nz = table_.z_m.size(), ny_nz = table_.y_m.size() * nz;
+  const Vec3* v = cell.v;
+  const double fx = cell.fx, fy = cell.fy, fz = cell.fz;
   // Corners: offsets along x (ny*nz), y (nz), z (1).
   const Vec3 c00 = v[0] * (1 - fz) + v[1] * fz;
   const Vec3 c01 = v[nz] * (1 - fz) + v[nz + 1] * fz;
@@ -112,6 +118,14 @@ Vec3 WakeField::interpolate_TB(const Vec3& p_TB) const noexcept {
   const Vec3 c0 = c00 * (1 - fy) + c01 * fy;
   const Vec3 c1 = c10 * (1 - fy) + c11 * fy;
   return c0 * (1 - fx) + c1 * fx;
+}
+
+Vec3 WakeField::interpolate_TB(const Vec3& p_TB) const noexcept {
+  return blend(cell_of(p_TB));
+}
+
+bool WakeField::inside_box(const Vec3& p_TB) const noexcept {
+  return (p_TB.array() >= lo_.array()).all() && (p_TB.array() <= hi_.array()).all();
 }
 
 double WakeField::distance_outside_m(const Vec3& p_TB) const noexcept {
@@ -127,12 +141,34 @@ double WakeField::fade_factor(const Vec3& p_TB) const noexcept {
 Vec3 WakeField::velocity_TB(const Vec3& p_TB) const noexcept {
   if (!p_TB.allFinite()) return Vec3::Constant(std::nan(""));  // a NaN state stays visible
   // Inside the box the fade factor is exactly 1 (distance 0) and 1 * v is v: skip both.
-  if ((p_TB.array() >= lo_.array()).all() && (p_TB.array() <= hi_.array()).all()) {
+  if (inside_box(p_TB)) {
     return interpolate_TB(p_TB);
   }
   const double k = fade_factor(p_TB);
   if (k == 0.0) return Vec3::Zero();
   return k * interpolate_TB(p_TB);
+}
+
+void WakeField::velocities_TB(const Vec3* p_TB, std::size_t n, Vec3* v_TB) const noexcept {
+  // Two passes over a batch: every point's cell first, then every blend. One look-up is a long
+  // chain of dependent steps (scale, index, node compare, fraction, three lerps) of a few hundred
+  // instructions; one after the other, the processor's window holds little more than one chain,
+  // while in passes the chains of neighbouring points sit side by side and overlap. The
+  // arithmetic is velocity_TB's, in the same order: the results are the same bits.
+  constexpr std::size_t kBatch = 8;
+  std::array<Cell, kBatch> cells;
+  std::array<bool, kBatch> inside;
+  for (std::size_t first = 0; first < n; first += kBatch) {
+    const std::size_t m = std::min(kBatch, n - first);
+    for (std::size_t i = 0; i < m; ++i) {
+      const Vec3& p = p_TB[first + i];
+      inside[i] = inside_box(p);  // false for a non-finite point, which velocity_TB handles
+      if (inside[i]) cells[i] = cell_of(p);
+    }
+    for (std::size_t i = 0; i < m; ++i) {
+      v_TB[first + i] = inside[i] ? blend(cells[i]) : velocity_TB(p_TB[first + i]);
+    }
+  }
 }
 
 }  // namespace aar

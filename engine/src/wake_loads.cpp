@@ -84,17 +84,21 @@ WakeLoads WakeSampler::fit_in(const Vec3* v, std::size_t n, const Mat3* R_OB_F) 
 
 WakeLoads WakeSampler::sample(const WakeField& field, const TankerState& tanker,
                               const RigidBodyState& ownship, Vec3* v_OB_samples) const noexcept {
-  std::array<Vec3, kMaxPoints> v_TB;
+  std::array<Vec3, kMaxPoints> p_TB, v_TB;
   const Mat3 R_TB_W = tanker.R_W_TB.transpose();
   const Mat3 R_TB_OB = R_TB_W * ownship.R_W_OB;
   const Mat3 R_OB_TB = R_TB_OB.transpose();
   const Vec3 p_TB_cg = R_TB_W * (ownship.p_W_m - tanker.p_W_m);
-  for (std::size_t i = 0; i < points_.size(); ++i) {
-    v_TB[i] = field.velocity_TB(p_TB_cg + R_TB_OB * points_[i].p_OB_m);
-    if (v_OB_samples) v_OB_samples[i] = R_OB_TB * v_TB[i];
+  const std::size_t n = points_.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    p_TB[i] = p_TB_cg + R_TB_OB * points_[i].p_OB_m;
+  }
+  field.velocities_TB(p_TB.data(), n, v_TB.data());
+  if (v_OB_samples) {
+    for (std::size_t i = 0; i < n; ++i) v_OB_samples[i] = R_OB_TB * v_TB[i];
   }
   // Fitted in TB and turned into OB once, not sample by sample.
-  return fit_in(v_TB.data(), points_.size(), &R_OB_TB);
+  return fit_in(v_TB.data(), n, &R_OB_TB);
 }
 
 WakeAction::WakeAction(const WakeField& field, const WakeSampler& sampler, const RigidBody& ownship,

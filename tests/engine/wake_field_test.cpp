@@ -5,7 +5,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cstring>
+#include <limits>
 #include <random>
+#include <vector>
 
 namespace aar {
 namespace {
@@ -86,6 +89,51 @@ TEST(WakeField, FadesLinearlyToZeroOutsideTheGridAndIsContinuousAtItsEdge) {
     EXPECT_GT(f.velocity_TB(c.edge + 0.999 * fade * c.out).norm(), 0.0);
   }
   EXPECT_TRUE(f.velocity_TB(Vec3(std::nan(""), 0, 0)).hasNaN());
+}
+
+TEST(WakeField, TheBatchLookUpIsThePointLookUpBitForBit) {
+  // A table that is not affine, on a grid uniform along x and not along y and z, so that both
+  // ways of locating a cell are used; points inside, on nodes and faces, in the fade, beyond it,
+  // and not finite; batches shorter than, as long as and longer than the internal pass of 8.
+  WakeTable t = affine_table({-130, -110, -90, -70, -50}, {-40, -3, 0, 2.5, 40}, {-15, 0.1, 30}, kA,
+                             gradient());
+  std::mt19937 rng(11);
+  std::normal_distribution<double> n(0, 3);
+  for (Vec3& v : t.v_TB_mps) v = Vec3(n(rng), n(rng), n(rng));
+  const WakeField f(t, 40.0);
+  std::uniform_real_distribution<double> X(-200, 20), Y(-90, 90), Z(-60, 75);
+  std::uniform_real_distribution<double> Xi(-130, -50), Yi(-40, 40), Zi(-15, 30);
+  std::vector<Vec3> p;
+  for (int i = 0; i < 30; ++i) {
+    p.emplace_back(X(rng), Y(rng), Z(rng));
+    p.emplace_back(Xi(rng), Yi(rng), Zi(rng));
+  }
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  p.insert(p.begin() + 5, {Vec3(-110, 2.5, 0.1), Vec3(-50, 40, 30), Vec3(-130, -40, -15),
+                           Vec3(nan, 0, 0), Vec3(-90, inf, 0), Vec3(-300, 0, 0)});
+  int inside = 0, fading = 0, zero = 0;
+  for (const Vec3& q : p) {
+    const double k = q.allFinite() ? f.fade_factor(q) : -1;
+    inside += k == 1.0;
+    fading += k > 0.0 && k < 1.0;
+    zero += k == 0.0;
+  }
+  ASSERT_GE(inside, 10);  // the draw covers every case
+  ASSERT_GE(fading, 10);
+  ASSERT_GE(zero, 5);
+  for (const std::size_t count : {std::size_t{0}, std::size_t{1}, std::size_t{7}, std::size_t{8},
+                                  std::size_t{9}, std::size_t{21}, p.size()}) {
+    std::vector<Vec3> v(count + 1, Vec3::Constant(-7.0));  // one past the end stays untouched
+    f.velocities_TB(p.data(), count, v.data());
+    for (std::size_t i = 0; i < count; ++i) {
+      const Vec3 one = f.velocity_TB(p[i]);
+      EXPECT_EQ(std::memcmp(v[i].data(), one.data(), sizeof one), 0)
+          << "point " << i << " of " << count << ": " << p[i].transpose() << " gives "
+          << v[i].transpose() << ", one at a time " << one.transpose();
+    }
+    EXPECT_EQ(v[count], Vec3::Constant(-7.0));
+  }
 }
 
 }  // namespace

@@ -20,6 +20,9 @@ class WakeField {
 
   /// Induced air velocity [m/s, TB] at p_TB [m from the tanker CG, TB].
   Vec3 velocity_TB(const Vec3& p_TB) const noexcept;
+  /// velocity_TB at each of the n points p_TB[i], into v_TB[i]: the same values bit for bit,
+  /// computed in two passes so that the look-ups overlap (about twice as fast for a handful).
+  void velocities_TB(const Vec3* p_TB, std::size_t n, Vec3* v_TB) const noexcept;
   /// Trilinear interpolation only; p_TB is clamped into the grid box first.
   Vec3 interpolate_TB(const Vec3& p_TB) const noexcept;
   /// Fade factor in [0, 1] at p_TB: 1 inside the box, 1 - d / fade_distance outside.
@@ -43,6 +46,15 @@ class WakeField {
   Vec3 box_max_m() const { return hi_; }
 
  private:
+  // A point's grid cell: its lowest corner's node and the fractions along x, y, z in [0, 1].
+  struct Cell {
+    const Vec3* v;
+    double fx, fy, fz;
+  };
+  Cell cell_of(const Vec3& p_TB) const noexcept;
+  Vec3 blend(const Cell& cell) const noexcept;  // trilinear in the cell
+  bool inside_box(const Vec3& p_TB) const noexcept;
+
   WakeTable table_;
   double fade_m_;
   Vec3 lo_, hi_;
