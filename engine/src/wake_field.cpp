@@ -108,16 +108,23 @@ inline WakeField::Cell WakeField::cell_of(const Vec3& p_TB) const noexcept {
 
 inline Vec3 WakeField::blend(const Cell& cell) const noexcept {
   const std::size_t nz = table_.z_m.size(), ny_nz = table_.y_m.size() * nz;
-  const Vec3* v = cell.v;
+  // The eight corners as plain doubles (a Vec3 is three packed doubles), at offsets along x
+  // (ny*nz nodes), y (nz) and z (1); lerps in z, then y, then x, component by component.
+  const double* v = cell.v->data();
+  const std::size_t dy = 3 * nz, dx = 3 * ny_nz;
   const double fx = cell.fx, fy = cell.fy, fz = cell.fz;
-  // Corners: offsets along x (ny*nz), y (nz), z (1).
-  const Vec3 c00 = v[0] * (1 - fz) + v[1] * fz;
-  const Vec3 c01 = v[nz] * (1 - fz) + v[nz + 1] * fz;
-  const Vec3 c10 = v[ny_nz] * (1 - fz) + v[ny_nz + 1] * fz;
-  const Vec3 c11 = v[ny_nz + nz] * (1 - fz) + v[ny_nz + nz + 1] * fz;
-  const Vec3 c0 = c00 * (1 - fy) + c01 * fy;
-  const Vec3 c1 = c10 * (1 - fy) + c11 * fy;
-  return c0 * (1 - fx) + c1 * fx;
+  const double gx = 1 - fx, gy = 1 - fy, gz = 1 - fz;
+  double out[3];
+  for (int d = 0; d < 3; ++d) {
+    const double c00 = v[d] * gz + v[3 + d] * fz;
+    const double c01 = v[dy + d] * gz + v[dy + 3 + d] * fz;
+    const double c10 = v[dx + d] * gz + v[dx + 3 + d] * fz;
+    const double c11 = v[dx + dy + d] * gz + v[dx + dy + 3 + d] * fz;
+    const double c0 = c00 * gy + c01 * fy;
+    const double c1 = c10 * gy + c11 * fy;
+    out[d] = c0 * gx + c1 * fx;
+  }
+  return Vec3(out[0], out[1], out[2]);
 }
 
 Vec3 WakeField::interpolate_TB(const Vec3& p_TB) const noexcept {
