@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <stdexcept>
 
@@ -29,6 +30,7 @@ WakeField::WakeField(WakeTable table, double fade_distance_m)
           uniform && std::abs(ax[i] - (ax.front() + static_cast<double>(i) * step)) <= 1e-9 * step;
     }
     uniform_[a] = uniform;
+    n_[a] = ax.size();
     inv_step_[a] = 1.0 / step;
     // Each cell's inverse width, so that a look-up multiplies where it would divide.
     inv_width_[a].resize(ax.size() - 1);
@@ -90,24 +92,46 @@ inline void locate_on(const double* ax, const double* inv_width, std::size_t n, 
   // upper node exactly 1 (w * (1 / w) is not always 1), so that the nodes give the table's values.
   *f = c >= ax[k + 1] ? 1.0 : std::clamp((c - ax[k]) * inv_width[k], 0.0, 1.0);
 }
+
+// locate_on, trying first the cell `*hint` of the point's last look-up, and leaving the cell
+// found in *hint. Where c lies in that cell, ax[h] <= c < ax[h + 1], locate_on finds that very
+// cell and, c being below its upper node, takes the clamped product below: the same bits.
+inline void locate_hinted(const double* ax, const double* inv_width, std::size_t n, bool uniform,
+                          double inv_step, double c, std::uint32_t* hint, std::size_t* i,
+                          double* f) noexcept {
+  const std::size_t h = *hint;
+  if (h + 2 <= n && c >= ax[h] && c < ax[h + 1]) {
+    *i = h;
+    *f = std::clamp((c - ax[h]) * inv_width[h], 0.0, 1.0);
+    return;
+  }
+  locate_on(ax, inv_width, n, uniform, inv_step, c, i, f);
+  *hint = static_cast<std::uint32_t>(*i);
+}
 }  // namespace
 
-inline WakeField::Cell WakeField::cell_of(const Vec3& p_TB) const noexcept {
+inline void WakeField::locate(int a, const double* nodes, double c, WakeCellHint* hint,
+                              std::size_t* i, double* f) const noexcept {
+  if (hint) {
+    locate_hinted(nodes, inv_width_[a].data(), n_[a], uniform_[a], inv_step_[a], c, &hint->cell[a],
+                  i, f);
+  } else {
+    locate_on(nodes, inv_width_[a].data(), n_[a], uniform_[a], inv_step_[a], c, i, f);
+  }
+}
+
+inline WakeField::Cell WakeField::cell_of(const Vec3& p_TB, WakeCellHint* hint) const noexcept {
   Cell cell;
   std::size_t ix, iy, iz;
-  const std::size_t nx = table_.x_m.size(), ny = table_.y_m.size(), nz = table_.z_m.size();
-  locate_on(table_.x_m.data(), inv_width_[0].data(), nx, uniform_[0], inv_step_[0], p_TB.x(), &ix,
-            &cell.fx);
-  locate_on(table_.y_m.data(), inv_width_[1].data(), ny, uniform_[1], inv_step_[1], p_TB.y(), &iy,
-            &cell.fy);
-  locate_on(table_.z_m.data(), inv_width_[2].data(), nz, uniform_[2], inv_step_[2], p_TB.z(), &iz,
-            &cell.fz);
-  cell.v = table_.v_TB_mps.data() + table_.index(ix, iy, iz);
+  locate(0, table_.x_m.data(), p_TB.x(), hint, &ix, &cell.fx);
+  locate(1, table_.y_m.data(), p_TB.y(), hint, &iy, &cell.fy);
+  locate(2, table_.z_m.data(), p_TB.z(), hint, &iz, &cell.fz);
+  cell.v = table_.v_TB_mps.data() + (ix * n_[1] + iy) * n_[2] + iz;
   return cell;
 }
 
 inline Vec3 WakeField::blend(const Cell& cell) const noexcept {
-  const std::size_t nz = table_.z_m.size(), ny_nz = table_.y_m.size() * nz;
+  const std::size_t nz = n_[2], ny_nz = n_[1] * nz;
   // The eight corners as plain doubles (a Vec3 is three packed doubles), at offsets along x
   // (ny*nz nodes), y (nz) and z (1); lerps in z, then y, then x, component by component.
   const double* v = cell.v->data();
@@ -128,7 +152,7 @@ inline Vec3 WakeField::blend(const Cell& cell) const noexcept {
 }
 
 Vec3 WakeField::interpolate_TB(const Vec3& p_TB) const noexcept {
-  return blend(cell_of(p_TB));
+  return blend(cell_of(p_TB, nullptr));
 }
 
 bool WakeField::inside_box(const Vec3& p_TB) const noexcept {
@@ -156,7 +180,8 @@ Vec3 WakeField::velocity_TB(const Vec3& p_TB) const noexcept {
   return k * interpolate_TB(p_TB);
 }
 
-void WakeField::velocities_TB(const Vec3* p_TB, std::size_t n, Vec3* v_TB) const noexcept {
+void WakeField::velocities_TB(const Vec3* p_TB, std::size_t n, Vec3* v_TB,
+                              WakeCellHint* hints) const noexcept {
   // Two passes over a batch: every point's cell first, then every blend. One look-up is a long
   // chain of dependent steps (scale, index, node compare, fraction, three lerps) of a few hundred
   // instructions; one after the other, the processor's window holds little more than one chain,
@@ -170,7 +195,7 @@ void WakeField::velocities_TB(const Vec3* p_TB, std::size_t n, Vec3* v_TB) const
     for (std::size_t i = 0; i < m; ++i) {
       const Vec3& p = p_TB[first + i];
       inside[i] = inside_box(p);  // false for a non-finite point, which velocity_TB handles
-      if (inside[i]) cells[i] = cell_of(p);
+      if (inside[i]) cells[i] = cell_of(p, hints ? hints + first + i : nullptr);
     }
     for (std::size_t i = 0; i < m; ++i) {
       v_TB[first + i] = inside[i] ? blend(cells[i]) : velocity_TB(p_TB[first + i]);

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <cstring>
 #include <limits>
 #include <random>
@@ -133,6 +134,60 @@ TEST(WakeField, TheBatchLookUpIsThePointLookUpBitForBit) {
           << v[i].transpose() << ", one at a time " << one.transpose();
     }
     EXPECT_EQ(v[count], Vec3::Constant(-7.0));
+  }
+}
+
+TEST(WakeField, CellHintsChangeNothingButTheTime) {
+  // Hints kept across calls while points walk through the grid (small steps within a cell,
+  // steps across a node, landings exactly on nodes, jumps out of the box and back), and hints of
+  // any value (stale, out of range, another table's): the values are those without hints, bit
+  // for bit. A non-uniform axis (y) and uniform ones (x, z).
+  // The y cell [-9, 40] is 49 wide, and 49 * (1 / 49) is not 1: there a point on the cell's
+  // upper node, blended from the cell below, would not give the node's value exactly.
+  WakeTable t = affine_table({-130, -110, -90, -70, -50}, {-40, -12, -10, -9, 40}, {-15, 0, 15, 30},
+                             kA, gradient());
+  std::mt19937 rng(5);
+  std::normal_distribution<double> n(0, 3);
+  for (Vec3& v : t.v_TB_mps) v = Vec3(n(rng), n(rng), n(rng));
+  const WakeField f(t, 40.0);
+  constexpr std::size_t kPoints = 10;
+  std::vector<Vec3> p(kPoints, Vec3(-100, 1, 5));
+  std::vector<WakeCellHint> hints(kPoints);
+  std::uniform_real_distribution<double> step(-0.7, 0.7), pick(0, 1);
+  std::uniform_int_distribution<std::uint32_t> any(0, 9);
+  int hits_on_nodes = 0;
+  auto agree = [&](const char* what, int round) {
+    std::vector<Vec3> with(kPoints), without(kPoints);
+    f.velocities_TB(p.data(), kPoints, with.data(), hints.data());
+    f.velocities_TB(p.data(), kPoints, without.data());
+    for (std::size_t i = 0; i < kPoints; ++i) {
+      ASSERT_EQ(std::memcmp(with[i].data(), without[i].data(), sizeof(Vec3)), 0)
+          << what << ", round " << round << ", point " << i << " at " << p[i].transpose();
+    }
+  };
+  for (int round = 0; round < 3000; ++round) {
+    for (std::size_t i = 0; i < kPoints; ++i) {
+      const double u = pick(rng);
+      if (u < 0.05) {  // onto a node exactly
+        p[i] = Vec3(t.x_m[any(rng) % 5], t.y_m[any(rng) % 5], t.z_m[any(rng) % 4]);
+        ++hits_on_nodes;
+      } else if (u < 0.07) {  // anywhere, in the box, in the fade or beyond it
+        p[i] = Vec3(-200 + 220 * pick(rng), -90 + 180 * pick(rng), -60 + 135 * pick(rng));
+      } else {
+        p[i] += Vec3(step(rng), step(rng), step(rng));
+      }
+    }
+    agree("kept hints", round);
+  }
+  EXPECT_GT(hits_on_nodes, 100);
+  for (int round = 0; round < 300; ++round) {
+    for (WakeCellHint& h : hints) {
+      for (std::uint32_t& c : h.cell) {
+        c = round % 3 == 0 ? WakeCellHint::kNone : round % 3 == 1 ? any(rng) : 0xfffffffeu;
+      }
+    }
+    for (Vec3& q : p) q = Vec3(-130 + 80 * pick(rng), -40 + 80 * pick(rng), -15 + 45 * pick(rng));
+    agree("arbitrary hints", round);
   }
 }
 

@@ -6,12 +6,23 @@
 /// fade_distance_m from the box. See docs/wake.md.
 
 #include <array>
+#include <cstddef>
+#include <cstdint>
 #include <string>
 
 #include "aar/frames.hpp"
 #include "aar/wake_table.hpp"
 
 namespace aar {
+
+/// The grid cell (lowest node's indices along x, y, z) where a point's last look-up found it,
+/// kept between look-ups of a point that moves little: a look-up first tests whether the point
+/// is still in it. A hint only saves time: any hint, stale or made for another table, gives the
+/// same values as none.
+struct WakeCellHint {
+  std::array<std::uint32_t, 3> cell = {kNone, kNone, kNone};
+  static constexpr std::uint32_t kNone = 0xffffffffu;
+};
 
 class WakeField {
  public:
@@ -21,8 +32,11 @@ class WakeField {
   /// Induced air velocity [m/s, TB] at p_TB [m from the tanker CG, TB].
   Vec3 velocity_TB(const Vec3& p_TB) const noexcept;
   /// velocity_TB at each of the n points p_TB[i], into v_TB[i]: the same values bit for bit,
-  /// computed in two passes so that the look-ups overlap (about twice as fast for a handful).
-  void velocities_TB(const Vec3* p_TB, std::size_t n, Vec3* v_TB) const noexcept;
+  /// computed in two passes so that the look-ups overlap. `hints`, if given, holds one
+  /// WakeCellHint per point, kept by the caller from one call to the next for the same points:
+  /// a point still in the cell of its last look-up skips the search for it.
+  void velocities_TB(const Vec3* p_TB, std::size_t n, Vec3* v_TB,
+                     WakeCellHint* hints = nullptr) const noexcept;
   /// Trilinear interpolation only; p_TB is clamped into the grid box first.
   Vec3 interpolate_TB(const Vec3& p_TB) const noexcept;
   /// Fade factor in [0, 1] at p_TB: 1 inside the box, 1 - d / fade_distance outside.
@@ -51,13 +65,17 @@ class WakeField {
     const Vec3* v;
     double fx, fy, fz;
   };
-  Cell cell_of(const Vec3& p_TB) const noexcept;
+  Cell cell_of(const Vec3& p_TB, WakeCellHint* hint) const noexcept;
+  // Cell index and fraction of coordinate c on axis a (0 x, 1 y, 2 z) with the given nodes.
+  void locate(int a, const double* nodes, double c, WakeCellHint* hint, std::size_t* i,
+              double* f) const noexcept;
   Vec3 blend(const Cell& cell) const noexcept;  // trilinear in the cell
   bool inside_box(const Vec3& p_TB) const noexcept;
 
   WakeTable table_;
   double fade_m_;
   Vec3 lo_, hi_;
+  std::array<std::size_t, 3> n_{};  // nodes per axis
   std::array<bool, 3> uniform_{};
   std::array<double, 3> inv_step_{};
   std::array<std::vector<double>, 3> inv_width_;  // 1 / (ax[i + 1] - ax[i]) per axis
