@@ -18,49 +18,52 @@ Ownship::Ownship(const AircraftParams& params, RigidBody* body, EventLog* events
 }
 
 namespace {
-// Writes every one of the key's 37 words (no zeroing needed): the bits of the body state, the
-// airflow, the controls and alpha-dot, in the order Ownship::Key documents.
-void write_key(const OwnshipInputs& in, std::uint64_t* k) {
-  std::size_t n = 0;
-  auto put = [k, &n](const double* d, std::size_t count) {
-    std::memcpy(k + n, d, count * sizeof(double));
-    n += count;
-  };
-  put(in.body.p_W_m.data(), 3);
-  put(in.body.v_W_mps.data(), 3);
-  put(in.body.R_W_OB.data(), 9);
-  put(in.body.w_OB_radps.data(), 3);
-  const AirState& a = in.airflow.air;
-  const double air[4] = {a.temperature_K, a.pressure_Pa, a.density_kgpm3, a.speed_of_sound_mps};
-  put(air, 4);
-  put(in.airflow.v_W_wind_mps.data(), 3);
-  put(in.airflow.v_OB_wake_mps.data(), 3);
-  put(in.airflow.w_OB_wake_radps.data(), 3);
-  const OwnshipControls& c = in.controls;
-  const double u[6] = {c.elevator_rad,   c.aileron_rad, c.rudder_rad,
-                       c.stabiliser_rad, c.throttle,    in.alpha_dot_radps};
-  put(u, 6);
+// Whether two plain structs of doubles hold the same bits (+0 and -0, or two NaNs, are not taken
+// for each other: a reuse must never change a result).
+template <class T>
+bool same_bits(const T& a, const T& b) {
+  return std::memcmp(&a, &b, sizeof(T)) == 0;
 }
+// Only doubles (Eigen's fixed-size vectors of three are three doubles), so no padding bytes.
+static_assert(sizeof(Airflow) == 13 * sizeof(double), "Airflow: 4 air-state + 3 x 3 doubles");
+static_assert(sizeof(OwnshipControls) == 5 * sizeof(double), "OwnshipControls: 5 doubles");
 }  // namespace
 
 const OwnshipInputs& Ownship::refresh_inputs() {
-  in_.body = body_->state_ref();
-  in_.controls = controls_;
+  // What air_data reads (the body state and the airflow) and what the aero coefficients read
+  // besides (the controls and alpha-dot), each group with a version that counts its changes;
+  // a derived value is reused only while the versions it was computed at still hold. The body's
+  // state is compared through its memo's generation, which changes whenever the body's bits do.
+  const RigidBodyState& body = body_->state_ref();
+  const std::uint64_t generation = body_->state_generation();
+  if (!in_valid_ || generation != in_body_generation_ || !same_bits(airflow_, in_.airflow)) {
+    in_.body = body;
+    in_.airflow = airflow_;
+    in_body_generation_ = generation;
+    ++in_air_version_;
+  }
+  if (!in_valid_ || !same_bits(controls_, in_.controls)) {
+    in_.controls = controls_;
+    ++in_aero_version_;
+  }
+  in_valid_ = true;
+  set_alpha_dot_input(alpha_dot_);
   in_.engines.spool = engines_.spool;  // same size: no allocation
-  in_.airflow = airflow_;
-  in_.alpha_dot_radps = alpha_dot_;
   in_.height_agl_m = -in_.body.p_W_m.z() - ground_altitude_m;
-  static_assert(kAeroKeyWords == 37, "write_key writes 37 words");
-  write_key(in_, in_key_.data());
   return in_;
 }
 
+void Ownship::set_alpha_dot_input(double alpha_dot_radps) {
+  if (!same_bits(alpha_dot_radps, in_.alpha_dot_radps)) {
+    in_.alpha_dot_radps = alpha_dot_radps;
+    ++in_aero_version_;
+  }
+}
+
 const AeroState& Ownship::air_now() {
-  if (!air_valid_ ||
-      !std::equal(in_key_.begin(), in_key_.begin() + kAirKeyWords, air_key_.begin())) {
+  if (air_version_ != in_air_version_) {
     air_ = air_data(in_.body, in_.airflow);
-    air_key_ = in_key_;
-    air_valid_ = true;
+    air_version_ = in_air_version_;
   }
   return air_;
 }
@@ -101,12 +104,10 @@ void Ownship::apply_aero(const SubstepContext& ctx) {
   alpha_dot_ = have_alpha_prev_ && ctx.dt_s > 0 ? (alpha - alpha_prev_) / ctx.dt_s : 0.0;
   alpha_prev_ = alpha;
   have_alpha_prev_ = true;
-  in_.alpha_dot_radps = alpha_dot_;
-  std::memcpy(&in_key_[kAeroKeyWords - 1], &alpha_dot_, sizeof(double));
+  set_alpha_dot_input(alpha_dot_);
   const Wrench w = aero_loads(p_, in_, air, &last_air_);
   free_air_ = last_air_;
-  free_air_key_ = in_key_;
-  free_air_valid_ = true;
+  free_air_versions_ = {in_air_version_, in_aero_version_};
   body_->apply_wrench_OB(w.F_OB_N, w.M_OB_Nm);
   if (last_air_.in_range != in_range_) {
     in_range_ = last_air_.in_range;
@@ -136,10 +137,10 @@ void Ownship::apply_ground_effect() {
   refresh_inputs();
   // The free-air lift the aero action found, if it ran at these very inputs (it did, unless
   // switched off); otherwise worked out here.
-  if (!free_air_valid_ || in_key_ != free_air_key_) {
+  const std::array<std::uint64_t, 2> versions = {in_air_version_, in_aero_version_};
+  if (free_air_versions_ != versions) {
     aero_loads(p_, in_, air_now(), &free_air_);
-    free_air_key_ = in_key_;
-    free_air_valid_ = true;
+    free_air_versions_ = versions;
   }
   const Wrench w = ground_effect_loads(p_, in_, free_air_, &last_ge_);
   body_->apply_wrench_OB(w.F_OB_N, w.M_OB_Nm);

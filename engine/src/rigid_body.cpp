@@ -71,6 +71,7 @@ const RigidBodyState& RigidBody::state_ref() const {
       }
     }
     state_valid_ = true;
+    ++state_generation_;
   }
   return state_cached_;
 }

@@ -193,44 +193,68 @@ TEST(Ownship, TheActionsApplyExactlyThePureTotalLoads) {
 
 TEST(Ownship, WorkSharedBetweenTheActionsFollowsAnInputChangedInBetween) {
   // The ground effect reuses the aero action's free-air CL only for identical inputs: an action
-  // between them that changes the airflow (or an aero switched off) must be seen. A reuse keyed
-  // on the substep alone would apply the stale lift here.
+  // between them that changes the airflow, the body's state or the controls (or an aero switched
+  // off) must be seen. A reuse keyed on the substep alone would apply the stale lift here.
   TrimSpec spec = test::default_condition();
   spec.altitude_m = 10.0;
   spec.cas_mps = 100.0;
-  for (const bool aero_on : {true, false}) {
-    test::SimOwnship sim(test::e7a(), spec);
-    struct Meddler final : Action {
-      Ownship* own = nullptr;
-      OwnshipInputs seen;
-      void apply(const SubstepContext&) override {
-        own->airflow().v_OB_wake_mps += Vec3(0.0, 0.0, 6.0);  // a downdraft: less alpha, less CL
-        seen = own->inputs();
+  enum class Meddle { kAirflow, kBodyState, kControls };
+  for (const Meddle what : {Meddle::kAirflow, Meddle::kBodyState, Meddle::kControls}) {
+    for (const bool aero_on : {true, false}) {
+      test::SimOwnship sim(test::e7a(), spec);
+      struct Meddler final : Action {
+        Ownship* own = nullptr;
+        Meddle what = Meddle::kAirflow;
+        OwnshipInputs seen, unmeddled;
+        void apply(const SubstepContext&) override {
+          unmeddled = own->inputs();
+          switch (what) {
+            case Meddle::kAirflow:  // a downdraft: less alpha, less CL
+              own->airflow().v_OB_wake_mps += Vec3(0.0, 0.0, 6.0);
+              break;
+            case Meddle::kBodyState: {  // pitched up 2 deg: more alpha, more CL
+              RigidBodyState st = own->body().state();
+              st.R_W_OB = st.R_W_OB * rotation_W_from_euler(0.0, 0.035, 0.0);
+              own->body().set_state(st);
+              break;
+            }
+            case Meddle::kControls: {  // more elevator: a different CL
+              OwnshipControls c = own->controls();
+              c.elevator_rad += 0.1;
+              own->set_controls(c);
+              break;
+            }
+          }
+          seen = own->inputs();
+        }
+        std::string_view name() const override { return "meddler"; }
+      } meddler;
+      meddler.own = sim.own.get();
+      meddler.what = what;
+      for (Action* a : sim.actions->in_order()) {
+        sim.world.remove_action(a);
       }
-      std::string_view name() const override { return "meddler"; }
-    } meddler;
-    meddler.own = sim.own.get();
-    for (Action* a : sim.actions->in_order()) {
-      sim.world.remove_action(a);
+      sim.world.add_action(&sim.actions->controls);
+      sim.world.add_action(&sim.actions->atmosphere);
+      if (aero_on) {
+        sim.world.add_action(&sim.actions->aero);
+      }
+      sim.world.add_action(&sim.actions->engines);
+      sim.world.add_action(&meddler);
+      sim.world.add_action(&sim.actions->ground_effect);
+      sim.world.step_substeps(2);
+      // The alpha-dot the aero action worked out is what the ground effect's aero state uses.
+      meddler.unmeddled.alpha_dot_radps = meddler.seen.alpha_dot_radps;
+      GroundEffectState expected, unmeddled;
+      ground_effect_loads(sim.params, meddler.seen, &expected);
+      ground_effect_loads(sim.params, meddler.unmeddled, &unmeddled);
+      const std::string where = "meddling with " + std::to_string(static_cast<int>(what)) +
+                                ", aero on: " + std::to_string(aero_on);
+      EXPECT_NE(expected.dCL, 0.0) << where;
+      EXPECT_NE(expected.dCL, unmeddled.dCL) << where;
+      EXPECT_EQ(sim.own->last_ground_effect().dCL, expected.dCL) << where;
+      EXPECT_EQ(sim.own->last_ground_effect().dCD, expected.dCD) << where;
     }
-    sim.world.add_action(&sim.actions->controls);
-    sim.world.add_action(&sim.actions->atmosphere);
-    if (aero_on) {
-      sim.world.add_action(&sim.actions->aero);
-    }
-    sim.world.add_action(&sim.actions->engines);
-    sim.world.add_action(&meddler);
-    sim.world.add_action(&sim.actions->ground_effect);
-    sim.world.step_substeps(2);
-    GroundEffectState expected, unmeddled;
-    ground_effect_loads(sim.params, meddler.seen, &expected);
-    OwnshipInputs before = meddler.seen;
-    before.airflow.v_OB_wake_mps -= Vec3(0.0, 0.0, 6.0);
-    ground_effect_loads(sim.params, before, &unmeddled);
-    EXPECT_NE(expected.dCL, 0.0);
-    EXPECT_NE(expected.dCL, unmeddled.dCL);
-    EXPECT_EQ(sim.own->last_ground_effect().dCL, expected.dCL) << "aero on: " << aero_on;
-    EXPECT_EQ(sim.own->last_ground_effect().dCD, expected.dCD) << "aero on: " << aero_on;
   }
 }
 

@@ -285,15 +285,22 @@ TEST(RigidBody, StateRoundTripsThroughPrincipalAxes) {
 }
 
 // state() is reused while the Bullet state it is a function of is unchanged bit for bit: a write
-// to any one of its 18 words (and the sign of a zero) must be seen, whoever writes it.
+// to any one of its 18 words (and the sign of a zero) must be seen, whoever writes it, and must
+// change state_generation(), on which the ownship's memos rely.
 TEST(RigidBody, StateReadOutSeesEveryWriteToTheBulletBody) {
   World world({kH, kG});
   const RigidBodyState s = moving_state(0.0);  // an exact zero, whose sign a write may flip
   RigidBody& b = world.add_body(std::make_unique<RigidBody>(test::e7a_reference_mass(), s));
   btRigidBody& bt = b.bullet();
-  auto expect_fresh = [&b](const char* what) {
+  // The generation changes with every write seen, and not on a read without one.
+  std::uint64_t generation = b.state_generation();
+  auto expect_fresh = [&b, &generation](const char* what) {
     SCOPED_TRACE(what);
     const RigidBodyState& r = b.state_ref();
+    EXPECT_NE(b.state_generation(), generation);
+    generation = b.state_generation();
+    b.state_ref();
+    EXPECT_EQ(b.state_generation(), generation);
     for (int i = 0; i < 3; ++i) {
       EXPECT_EQ(bits_of(r.p_W_m[i]), bits_of(b.p_W()[i]));
       EXPECT_EQ(bits_of(r.v_W_mps[i]), bits_of(b.v_W()[i]));

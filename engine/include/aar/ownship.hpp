@@ -72,14 +72,10 @@ class Ownship {
   void apply_ground_effect();
 
  private:
-  // The bits of what air_data reads (body state 18, airflow 13), then of what the aero
-  // coefficients read besides (controls 5, alpha-dot 1): a derived value is reused only for
-  // inputs equal to the bit to those it was computed from, so reuse never changes a result.
-  static constexpr std::size_t kAirKeyWords = 31;
-  static constexpr std::size_t kAeroKeyWords = kAirKeyWords + 6;
-  using Key = std::array<std::uint64_t, kAeroKeyWords>;
   /// in_ at the body's current state (what inputs() returns, without allocating).
   const OwnshipInputs& refresh_inputs();
+  /// Sets in_.alpha_dot_radps, counting a change of its bits as a change of the aero inputs.
+  void set_alpha_dot_input(double alpha_dot_radps);
   /// air_data(in_.body, in_.airflow), worked out once per distinct input.
   const AeroState& air_now();
 
@@ -99,13 +95,17 @@ class Ownship {
   // Per-substep work shared by the actions (each still switchable on its own): the inputs, their
   // air data, and the free-air aero state the aero action found (which the ground effect needs).
   OwnshipInputs in_;
-  Key in_key_{};
+  bool in_valid_ = false;
+  std::uint64_t in_body_generation_ = 0;  // RigidBody::state_generation() when in_.body was set
+  // Versions of in_'s inputs, counting changes of their bits: of the air data's (body state and
+  // airflow), and of the rest of the aero coefficients' (controls and alpha-dot). A value
+  // derived from in_ is reused only at the versions it was worked out at.
+  std::uint64_t in_air_version_ = 0;
+  std::uint64_t in_aero_version_ = 0;
   AeroState air_;
-  Key air_key_{};
-  bool air_valid_ = false;
+  std::uint64_t air_version_ = ~std::uint64_t{0};  // none yet
   AeroState free_air_;
-  Key free_air_key_{};
-  bool free_air_valid_ = false;
+  std::array<std::uint64_t, 2> free_air_versions_ = {~std::uint64_t{0}, ~std::uint64_t{0}};
 };
 
 /// An Action calling one of the Ownship's per-substep steps.

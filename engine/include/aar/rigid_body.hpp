@@ -61,6 +61,10 @@ class RigidBody {
   /// The same as state(), without the copy: valid until the body's next state change or the
   /// next read-out (whichever comes first).
   const RigidBodyState& state_ref() const;
+  /// Counts the changes of the state state_ref() returns: the same number means the same bits
+  /// (it changes whenever the Bullet body's pose or velocities changed in any bit since the last
+  /// state_ref(); call state_ref() first). For memos of values derived from the state.
+  std::uint64_t state_generation() const { return state_generation_; }
   Vec3 p_W() const;  ///< CG position [m], W
   Vec3 v_W() const;  ///< CG velocity [m/s], W
   /// Attitude. The matrix the body keeps for its current pose: the reference changes with the
@@ -129,6 +133,7 @@ class RigidBody {
   mutable std::uint64_t state_key_[18] = {};
   mutable RigidBodyState state_cached_;
   mutable bool state_valid_ = false;
+  mutable std::uint64_t state_generation_ = 0;
 };
 
 }  // namespace aar
