@@ -406,26 +406,26 @@ void Simulation::add_columns() {
   });
   ts.add_column("t_s", [w] { return w->time_s(); });
   for (int i = 0; i < 3; ++i) {
-    ts.add_column(std::string("p_W_") + kAxes[i] + "_m", [r, i] { return r->p_W_m[i]; });
+    ts.add_column(std::string("p_W_") + kAxes[i] + "_m", &r->p_W_m[i]);
   }
   for (int i = 0; i < 3; ++i) {
-    ts.add_column(std::string("v_W_") + kAxes[i] + "_mps", [r, i] { return r->v_W_mps[i]; });
+    ts.add_column(std::string("v_W_") + kAxes[i] + "_mps", &r->v_W_mps[i]);
   }
-  ts.add_column("phi_rad", [r] { return r->euler.phi; });
-  ts.add_column("theta_rad", [r] { return r->euler.theta; });
-  ts.add_column("psi_rad", [r] { return r->euler.psi; });
+  ts.add_column("phi_rad", &r->euler.phi);
+  ts.add_column("theta_rad", &r->euler.theta);
+  ts.add_column("psi_rad", &r->euler.psi);
   const char* rates[3] = {"p_radps", "q_radps", "r_radps"};
   for (int i = 0; i < 3; ++i) {
-    ts.add_column(rates[i], [r, i] { return r->w_OB_radps[i]; });
+    ts.add_column(rates[i], &r->w_OB_radps[i]);
   }
   if (!ownship_) {
     return;
   }
   const Ownship* o = ownship_.get();
-  ts.add_column("tas_mps", [o] { return o->last_air().tas_mps; });
-  ts.add_column("alpha_rad", [o] { return o->last_air().alpha_rad; });
-  ts.add_column("beta_rad", [o] { return o->last_air().beta_rad; });
-  ts.add_column("throttle", [o] { return o->controls().throttle; });
+  ts.add_column("tas_mps", &o->last_air().tas_mps);
+  ts.add_column("alpha_rad", &o->last_air().alpha_rad);
+  ts.add_column("beta_rad", &o->last_air().beta_rad);
+  ts.add_column("throttle", &o->controls().throttle);
   ts.add_column("thrust_N", [o] {
     double sum = 0.0;
     for (double v : o->last_thrust_N()) {
@@ -433,31 +433,28 @@ void Simulation::add_columns() {
     }
     return sum;
   });
-  ts.add_column("elevator_rad", [o] { return o->controls().elevator_rad; });
-  ts.add_column("aileron_rad", [o] { return o->controls().aileron_rad; });
-  ts.add_column("stabiliser_rad", [o] { return o->controls().stabiliser_rad; });
+  ts.add_column("elevator_rad", &o->controls().elevator_rad);
+  ts.add_column("aileron_rad", &o->controls().aileron_rad);
+  ts.add_column("stabiliser_rad", &o->controls().stabiliser_rad);
   if (with_tanker) {
     for (int i = 0; i < 3; ++i) {
-      ts.add_column(std::string("dp_TB_uarrsi_") + kAxes[i] + "_m",
-                    [r, i] { return r->dp_TB_uarrsi_m[i]; });
+      ts.add_column(std::string("dp_TB_uarrsi_") + kAxes[i] + "_m", &r->dp_TB_uarrsi_m[i]);
     }
     for (int i = 0; i < 3; ++i) {
-      ts.add_column(std::string("tanker_p_W_") + kAxes[i] + "_m",
-                    [r, i] { return r->tanker_p_W_m[i]; });
+      ts.add_column(std::string("tanker_p_W_") + kAxes[i] + "_m", &r->tanker_p_W_m[i]);
     }
-    ts.add_column("tanker_phi_rad", [r] { return r->tanker_euler.phi; });
-    ts.add_column("tanker_theta_rad", [r] { return r->tanker_euler.theta; });
-    ts.add_column("tanker_psi_rad", [r] { return r->tanker_euler.psi; });
+    ts.add_column("tanker_phi_rad", &r->tanker_euler.phi);
+    ts.add_column("tanker_theta_rad", &r->tanker_euler.theta);
+    ts.add_column("tanker_psi_rad", &r->tanker_euler.psi);
   }
   if (wake_action_) {
     const WakeAction* wa = wake_action_.get();
     for (int i = 0; i < 3; ++i) {
-      ts.add_column(std::string("v_OB_wake_") + kAxes[i] + "_mps",
-                    [wa, i] { return wa->last().v_OB_wake_mps[i]; });
+      ts.add_column(std::string("v_OB_wake_") + kAxes[i] + "_mps", &wa->last().v_OB_wake_mps[i]);
     }
     const char* wr[3] = {"p_wake_radps", "q_wake_radps", "r_wake_radps"};
     for (int i = 0; i < 3; ++i) {
-      ts.add_column(wr[i], [wa, i] { return wa->last().w_OB_wake_radps[i]; });
+      ts.add_column(wr[i], &wa->last().w_OB_wake_radps[i]);
     }
   }
 }

@@ -106,6 +106,15 @@ void TimeSeries::add_column(std::string name, std::function<double()> source) {
   ++numeric_columns_;
 }
 
+void TimeSeries::add_column(std::string name, const double* field) {
+  if (!field) {
+    throw std::invalid_argument("TimeSeries::add_column: null field for column '" + name + "'");
+  }
+  add_name(std::move(name));
+  columns_.back().field = field;
+  ++numeric_columns_;
+}
+
 void TimeSeries::add_text_column(std::string name, std::function<std::string()> source) {
   add_name(std::move(name));
   columns_.back().text = std::move(source);
@@ -172,7 +181,7 @@ void TimeSeries::sample_binary(std::uint64_t* digest) {
       h = digest_add(h, s);
       v = code_of(col, s);
     } else {
-      v = col.numeric();
+      v = value_of(col);
       update(col.stats, v);
       h = digest_number(h, v);
     }
@@ -250,7 +259,7 @@ void TimeSeries::sample() {
         std::memcpy(p, s.data(), s.size());
         p += s.size();
       } else {
-        const double v = col.numeric();
+        const double v = value_of(col);
         update(col.stats, v);
         h = digest_number(h, v);
         p = write_number(p, v, digits, &col.last);
@@ -273,7 +282,7 @@ void TimeSeries::sample() {
         h = digest_add(h, text_[c].back());
         numeric_[c].push_back(std::numeric_limits<double>::quiet_NaN());
       } else {
-        const double v = col.numeric();
+        const double v = value_of(col);
         update(col.stats, v);
         h = digest_number(h, v);
         numeric_[c].push_back(v);

@@ -12,6 +12,7 @@
 #include <limits>
 #include <sstream>
 #include <stdexcept>
+#include <tuple>
 
 #include "aar/output_file.hpp"
 #include "support/test_support.hpp"
@@ -283,6 +284,54 @@ TEST(TimeSeries, DigestFollowsEveryBitWhateverTheDigits) {
   EXPECT_NE(ulp.first, base.first);
   EXPECT_NE(run(x, "a", "bc", 6, false).first, base.first);
   EXPECT_NE(run(-0.0 * x, "ab", "c", 6, false).first, run(0.0, "ab", "c", 6, false).first);
+}
+
+TEST(TimeSeries, AFieldColumnReadsItsFieldAtEverySample) {
+  // A column reading a double in place and one calling a function for the same value give the
+  // same text, history, statistics and digest contribution, in memory, streamed as CSV and in
+  // the binary form; the field is read at the sample, not when the column was added.
+  auto run = [](bool fields, int mode) {  // mode 0: kept, 1: CSV stream, 2: binary stream
+    int k = 0;
+    double x = 0.0, y = 0.0;
+    TimeSeries ts;
+    ts.set_digits(10);
+    ts.set_before_sample([&] {
+      x = specials(k) + counter(k);
+      y = steps(k);
+    });
+    if (fields) {
+      ts.add_column("x", &x);
+      ts.add_text_column("state", [&k] { return std::string(k % 3 ? "latched" : "free"); });
+      ts.add_column("y", &y);
+    } else {
+      ts.add_column("x", [&x] { return x; });
+      ts.add_text_column("state", [&k] { return std::string(k % 3 ? "latched" : "free"); });
+      ts.add_column("y", [&y] { return y; });
+    }
+    const TempDir dir;
+    OutputFile f(dir / "out");
+    if (mode == 1) ts.stream_to(&f);
+    if (mode == 2) ts.stream_binary_to(&f);
+    for (k = 0; k < 50; ++k) ts.sample();
+    if (mode != 0) ts.finish_stream();
+    f.close();
+    std::ostringstream stats;
+    for (int c : {0, 2}) {
+      stats << ts.stats(c).min << ' ' << ts.stats(c).max << ' ' << ts.stats(c).max_abs << ' ';
+    }
+    return std::make_tuple(ts.digest(), read_file(dir / "out") + (mode ? "" : ts.to_csv()),
+                           stats.str());
+  };
+  for (int mode : {0, 1, 2}) {
+    const auto by_field = run(true, mode), by_call = run(false, mode);
+    EXPECT_EQ(std::get<0>(by_field), std::get<0>(by_call)) << "mode " << mode;
+    EXPECT_EQ(std::get<1>(by_field), std::get<1>(by_call)) << "mode " << mode;
+    EXPECT_EQ(std::get<2>(by_field), std::get<2>(by_call)) << "mode " << mode;
+    EXPECT_GT(std::get<1>(by_field).size(), 500u) << "mode " << mode;
+  }
+  EXPECT_NE(std::get<1>(run(true, 0)).find("\n0.02,latched,0.3333333333\n"), std::string::npos);
+  TimeSeries ts;
+  EXPECT_THROW(ts.add_column("z", static_cast<const double*>(nullptr)), std::invalid_argument);
 }
 
 TEST(TimeSeries, StreamingStartsBeforeTheFirstSample) {

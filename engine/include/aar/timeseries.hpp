@@ -35,6 +35,10 @@ class TimeSeries {
 
   /// A numeric column, sampled by calling `source` at each output sample.
   void add_column(std::string name, std::function<double()> source);
+  /// A numeric column that reads the double at `field` at each output sample, without a call:
+  /// for a value the run keeps at a fixed address (a field of a state it updates in place).
+  /// `field` must stay valid as long as the series samples.
+  void add_column(std::string name, const double* field);
   /// A text column (e.g. the latch state), sampled likewise.
   void add_text_column(std::string name, std::function<std::string()> source);
   /// Called at the start of every sample(), before any column's source: lets several columns
@@ -94,13 +98,16 @@ class TimeSeries {
   };
   // Everything sample() touches for one column, side by side.
   struct Column {
-    std::function<double()> numeric;    // empty for a text column
+    std::function<double()> numeric;    // empty for a text column or a field column
+    const double* field = nullptr;      // a field column's value
     std::function<std::string()> text;  // empty for a numeric column
     bool is_text = false;
     ColumnStats stats;
     LastText last;
     std::vector<std::string> codes;  // a text column's texts, in the order they first appeared
   };
+  // A numeric column's value now.
+  static double value_of(const Column& col) { return col.field ? *col.field : col.numeric(); }
   // The code of `text` in a text column (a new code if it is new).
   static double code_of(Column& col, const std::string& text);
   void sample_binary(std::uint64_t* digest);

@@ -88,20 +88,20 @@ void AnalyticalBoomAction::apply(const aar::SubstepContext& ctx) {
 
 void AnalyticalBoomAction::add_columns(aar::TimeSeries& ts) const {
   const BoomStep* s = &last_;
-  ts.add_column("boom_theta_rad", [s] { return s->coordinates.theta_rad; });
-  ts.add_column("boom_psi_rad", [s] { return s->coordinates.psi_rad; });
-  ts.add_column("boom_x_m", [s] { return s->coordinates.x_m; });
-  ts.add_column("boom_theta_dot_radps", [s] { return s->coordinates.theta_dot_radps; });
-  ts.add_column("boom_psi_dot_radps", [s] { return s->coordinates.psi_dot_radps; });
-  ts.add_column("boom_x_dot_mps", [s] { return s->coordinates.x_dot_mps; });
-  ts.add_column("F_OB_boom_x_N", [s] { return s->F_OB_applied_N.x(); });
-  ts.add_column("F_OB_boom_y_N", [s] { return s->F_OB_applied_N.y(); });
-  ts.add_column("F_OB_boom_z_N", [s] { return s->F_OB_applied_N.z(); });
-  ts.add_column("M_OB_boom_x_Nm", [s] { return s->M_OB_applied_Nm.x(); });
-  ts.add_column("M_OB_boom_y_Nm", [s] { return s->M_OB_applied_Nm.y(); });
-  ts.add_column("M_OB_boom_z_Nm", [s] { return s->M_OB_applied_Nm.z(); });
-  ts.add_column("F_rmp", [s] { return s->F_rmp; });
-  ts.add_column("M_rmp", [s] { return s->M_rmp; });
+  ts.add_column("boom_theta_rad", &s->coordinates.theta_rad);
+  ts.add_column("boom_psi_rad", &s->coordinates.psi_rad);
+  ts.add_column("boom_x_m", &s->coordinates.x_m);
+  ts.add_column("boom_theta_dot_radps", &s->coordinates.theta_dot_radps);
+  ts.add_column("boom_psi_dot_radps", &s->coordinates.psi_dot_radps);
+  ts.add_column("boom_x_dot_mps", &s->coordinates.x_dot_mps);
+  ts.add_column("F_OB_boom_x_N", &s->F_OB_applied_N[0]);
+  ts.add_column("F_OB_boom_y_N", &s->F_OB_applied_N[1]);
+  ts.add_column("F_OB_boom_z_N", &s->F_OB_applied_N[2]);
+  ts.add_column("M_OB_boom_x_Nm", &s->M_OB_applied_Nm[0]);
+  ts.add_column("M_OB_boom_y_Nm", &s->M_OB_applied_Nm[1]);
+  ts.add_column("M_OB_boom_z_Nm", &s->M_OB_applied_Nm[2]);
+  ts.add_column("F_rmp", &s->F_rmp);
+  ts.add_column("M_rmp", &s->M_rmp);
   ts.add_text_column("state", [s] { return std::string(phase_name(s->phase)); });
 }
 

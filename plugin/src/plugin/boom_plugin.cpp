@@ -467,42 +467,41 @@ class BoomPlugin final : public aar::PluginInstance, public aar::StepObserver {
 
   void add_constraint_columns(aar::TimeSeries& ts) const {
     const ConstraintRecord* r = &rec_;
-    ts.add_column("boom_theta_rad", [r] { return r->coordinates.theta_rad; });
-    ts.add_column("boom_psi_rad", [r] { return r->coordinates.psi_rad; });
-    ts.add_column("boom_x_m", [r] { return r->coordinates.x_m; });
-    ts.add_column("boom_theta_dot_radps", [r] { return r->coordinates.theta_dot_radps; });
-    ts.add_column("boom_psi_dot_radps", [r] { return r->coordinates.psi_dot_radps; });
-    ts.add_column("boom_x_dot_mps", [r] { return r->coordinates.x_dot_mps; });
+    ts.add_column("boom_theta_rad", &r->coordinates.theta_rad);
+    ts.add_column("boom_psi_rad", &r->coordinates.psi_rad);
+    ts.add_column("boom_x_m", &r->coordinates.x_m);
+    ts.add_column("boom_theta_dot_radps", &r->coordinates.theta_dot_radps);
+    ts.add_column("boom_psi_dot_radps", &r->coordinates.psi_dot_radps);
+    ts.add_column("boom_x_dot_mps", &r->coordinates.x_dot_mps);
     const char* axis[] = {"x", "y", "z"};
     for (int i = 0; i < 3; ++i) {
       const std::string a = axis[i];
-      ts.add_column("F_OB_boom_" + a + "_N", [r, i] { return r->F_OB_boom_N[i]; });
+      ts.add_column("F_OB_boom_" + a + "_N", &r->F_OB_boom_N[i]);
     }
     for (int i = 0; i < 3; ++i) {
       const std::string a = axis[i];
-      ts.add_column("M_OB_boom_" + a + "_Nm", [r, i] { return r->M_OB_boom_Nm[i]; });
+      ts.add_column("M_OB_boom_" + a + "_Nm", &r->M_OB_boom_Nm[i]);
     }
-    ts.add_column("F_rmp", [r] { return r->F_rmp; });
-    ts.add_column("M_rmp", [r] { return r->M_rmp; });
+    ts.add_column("F_rmp", &r->F_rmp);
+    ts.add_column("M_rmp", &r->M_rmp);
     ts.add_text_column("state", [r] { return std::string(phase_name(r->phase)); });
     for (int i = 0; i < 3; ++i) {
       const std::string a = axis[i];
-      ts.add_column("F_OB_shadow_" + a + "_N", [r, i] { return r->shadow.F_OB_paper_N[i]; });
+      ts.add_column("F_OB_shadow_" + a + "_N", &r->shadow.F_OB_paper_N[i]);
     }
     for (int i = 0; i < 3; ++i) {
       const std::string a = axis[i];
-      ts.add_column("M_OB_shadow_" + a + "_Nm", [r, i] { return r->shadow.M_OB_paper_Nm[i]; });
+      ts.add_column("M_OB_shadow_" + a + "_Nm", &r->shadow.M_OB_paper_Nm[i]);
     }
     for (int i = 0; i < 3; ++i) {
       const std::string a = axis[i];
-      ts.add_column("F_OB_shadow_exact_" + a + "_N", [r, i] { return r->shadow.F_OB_exact_N[i]; });
+      ts.add_column("F_OB_shadow_exact_" + a + "_N", &r->shadow.F_OB_exact_N[i]);
     }
     for (int i = 0; i < 3; ++i) {
       const std::string a = axis[i];
-      ts.add_column("M_OB_shadow_exact_" + a + "_Nm",
-                    [r, i] { return r->shadow.M_OB_exact_Nm[i]; });
+      ts.add_column("M_OB_shadow_exact_" + a + "_Nm", &r->shadow.M_OB_exact_Nm[i]);
     }
-    ts.add_column("uarrsi_drift_m", [r] { return r->drift_m; });
+    ts.add_column("uarrsi_drift_m", &r->drift_m);
   }
 
   aar::World& world_;
