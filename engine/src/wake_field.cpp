@@ -130,6 +130,23 @@ inline WakeField::Cell WakeField::cell_of(const Vec3& p_TB, WakeCellHint* hint) 
   return cell;
 }
 
+inline bool WakeField::hinted_cell(const Vec3& p_TB, const WakeCellHint& hint,
+                                   Cell* cell) const noexcept {
+  const std::vector<double>* const axes[3] = {&table_.x_m, &table_.y_m, &table_.z_m};
+  double* const f[3] = {&cell->fx, &cell->fy, &cell->fz};
+  std::size_t i[3];
+  for (int a = 0; a < 3; ++a) {
+    const double* ax = axes[a]->data();
+    const std::size_t h = hint.cell[a];
+    const double c = p_TB[a];
+    if (!(h + 2 <= n_[a] && c >= ax[h] && c < ax[h + 1])) return false;
+    i[a] = h;
+    *f[a] = std::clamp((c - ax[h]) * inv_width_[a][h], 0.0, 1.0);  // as locate_hinted
+  }
+  cell->v = table_.v_TB_mps.data() + (i[0] * n_[1] + i[1]) * n_[2] + i[2];
+  return true;
+}
+
 inline Vec3 WakeField::blend(const Cell& cell) const noexcept {
   const std::size_t nz = n_[2], ny_nz = n_[1] * nz;
   // The eight corners as plain doubles (a Vec3 is three packed doubles), at offsets along x
@@ -194,8 +211,14 @@ void WakeField::velocities_TB(const Vec3* p_TB, std::size_t n, Vec3* v_TB,
     const std::size_t m = std::min(kBatch, n - first);
     for (std::size_t i = 0; i < m; ++i) {
       const Vec3& p = p_TB[first + i];
+      WakeCellHint* hint = hints ? hints + first + i : nullptr;
+      // A point in its hinted cell is in the box: no box test, no search.
+      if (hint && hinted_cell(p, *hint, &cells[i])) {
+        inside[i] = true;
+        continue;
+      }
       inside[i] = inside_box(p);  // false for a non-finite point, which velocity_TB handles
-      if (inside[i]) cells[i] = cell_of(p, hints ? hints + first + i : nullptr);
+      if (inside[i]) cells[i] = cell_of(p, hint);
     }
     for (std::size_t i = 0; i < m; ++i) {
       v_TB[first + i] = inside[i] ? blend(cells[i]) : velocity_TB(p_TB[first + i]);

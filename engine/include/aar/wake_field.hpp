@@ -66,6 +66,9 @@ class WakeField {
     double fx, fy, fz;
   };
   Cell cell_of(const Vec3& p_TB, WakeCellHint* hint) const noexcept;
+  // The cell of a point found in its hinted cell along every axis (false, and *cell unspecified,
+  // if it is not): cell_of's cell and fractions.
+  bool hinted_cell(const Vec3& p_TB, const WakeCellHint& hint, Cell* cell) const noexcept;
   // Cell index and fraction of coordinate c on axis a (0 x, 1 y, 2 z) with the given nodes.
   void locate(int a, const double* nodes, double c, WakeCellHint* hint, std::size_t* i,
               double* f) const noexcept;
