@@ -86,14 +86,18 @@ void AnalyticalBoomAction::apply(const aar::SubstepContext& ctx) {
   }
 }
 
+void AnalyticalBoomAction::add_coordinate_columns(aar::TimeSeries& ts, const BoomCoordinates* q) {
+  ts.add_column("boom_theta_rad", &q->theta_rad);
+  ts.add_column("boom_psi_rad", &q->psi_rad);
+  ts.add_column("boom_x_m", &q->x_m);
+  ts.add_column("boom_theta_dot_radps", &q->theta_dot_radps);
+  ts.add_column("boom_psi_dot_radps", &q->psi_dot_radps);
+  ts.add_column("boom_x_dot_mps", &q->x_dot_mps);
+}
+
 void AnalyticalBoomAction::add_columns(aar::TimeSeries& ts) const {
   const BoomStep* s = &last_;
-  ts.add_column("boom_theta_rad", &s->coordinates.theta_rad);
-  ts.add_column("boom_psi_rad", &s->coordinates.psi_rad);
-  ts.add_column("boom_x_m", &s->coordinates.x_m);
-  ts.add_column("boom_theta_dot_radps", &s->coordinates.theta_dot_radps);
-  ts.add_column("boom_psi_dot_radps", &s->coordinates.psi_dot_radps);
-  ts.add_column("boom_x_dot_mps", &s->coordinates.x_dot_mps);
+  add_coordinate_columns(ts, &s->coordinates);
   ts.add_column("F_OB_boom_x_N", &s->F_OB_applied_N[0]);
   ts.add_column("F_OB_boom_y_N", &s->F_OB_applied_N[1]);
   ts.add_column("F_OB_boom_z_N", &s->F_OB_applied_N[2]);

@@ -467,12 +467,7 @@ class BoomPlugin final : public aar::PluginInstance, public aar::StepObserver {
 
   void add_constraint_columns(aar::TimeSeries& ts) const {
     const ConstraintRecord* r = &rec_;
-    ts.add_column("boom_theta_rad", &r->coordinates.theta_rad);
-    ts.add_column("boom_psi_rad", &r->coordinates.psi_rad);
-    ts.add_column("boom_x_m", &r->coordinates.x_m);
-    ts.add_column("boom_theta_dot_radps", &r->coordinates.theta_dot_radps);
-    ts.add_column("boom_psi_dot_radps", &r->coordinates.psi_dot_radps);
-    ts.add_column("boom_x_dot_mps", &r->coordinates.x_dot_mps);
+    aar::boom::AnalyticalBoomAction::add_coordinate_columns(ts, &r->coordinates);
     const char* axis[] = {"x", "y", "z"};
     for (int i = 0; i < 3; ++i) {
       const std::string a = axis[i];

@@ -43,6 +43,9 @@ class AnalyticalBoomAction final : public aar::Action {
 
   /// Adds the boom's output columns (boom_theta_rad ... M_rmp, state) to `ts`.
   void add_columns(aar::TimeSeries& ts) const;
+  /// The six coordinate columns both boom models write (boom_theta_rad, boom_psi_rad, boom_x_m
+  /// and their rates), reading `q` in place: it must outlive the series' sampling.
+  static void add_coordinate_columns(aar::TimeSeries& ts, const BoomCoordinates* q);
 
  private:
   aar::RigidBody* ownship_;
