@@ -100,7 +100,8 @@ inline void locate_hinted(const double* ax, const double* inv_width, std::size_t
                           double inv_step, double c, std::uint32_t* hint, std::size_t* i,
                           double* f) noexcept {
   const std::size_t h = *hint;
-  if (h + 2 <= n && c >= ax[h] && c < ax[h + 1]) {
+  // h < n - 1 (n >= 2, so no wrap): a cell of this axis, whatever the hint holds.
+  if (h < n - 1 && c >= ax[h] && c < ax[h + 1]) {
     *i = h;
     *f = std::clamp((c - ax[h]) * inv_width[h], 0.0, 1.0);
     return;
@@ -139,7 +140,7 @@ inline bool WakeField::hinted_cell(const Vec3& p_TB, const WakeCellHint& hint,
     const double* ax = axes[a]->data();
     const std::size_t h = hint.cell[a];
     const double c = p_TB[a];
-    if (!(h + 2 <= n_[a] && c >= ax[h] && c < ax[h + 1])) return false;
+    if (!(h < n_[a] - 1 && c >= ax[h] && c < ax[h + 1])) return false;
     i[a] = h;
     *f[a] = std::clamp((c - ax[h]) * inv_width_[a][h], 0.0, 1.0);  // as locate_hinted
   }
