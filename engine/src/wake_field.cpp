@@ -93,17 +93,23 @@ inline void locate_on(const double* ax, const double* inv_width, std::size_t n, 
   *f = c >= ax[k + 1] ? 1.0 : std::clamp((c - ax[k]) * inv_width[k], 0.0, 1.0);
 }
 
+// Whether c lies in cell h of the axis, ax[h] <= c < ax[h + 1], and if so its fraction there.
+// locate_on finds that very cell for such a c and, c being below the upper node, takes the same
+// clamped product: the same bits. h < n - 1 (n >= 2, so no wrap): a cell of the axis, whatever h.
+inline bool in_cell(const double* ax, const double* inv_width, std::size_t n, std::size_t h,
+                    double c, double* f) noexcept {
+  if (!(h < n - 1 && c >= ax[h] && c < ax[h + 1])) return false;
+  *f = std::clamp((c - ax[h]) * inv_width[h], 0.0, 1.0);
+  return true;
+}
+
 // locate_on, trying first the cell `*hint` of the point's last look-up, and leaving the cell
-// found in *hint. Where c lies in that cell, ax[h] <= c < ax[h + 1], locate_on finds that very
-// cell and, c being below its upper node, takes the clamped product below: the same bits.
+// found in *hint.
 inline void locate_hinted(const double* ax, const double* inv_width, std::size_t n, bool uniform,
                           double inv_step, double c, std::uint32_t* hint, std::size_t* i,
                           double* f) noexcept {
-  const std::size_t h = *hint;
-  // h < n - 1 (n >= 2, so no wrap): a cell of this axis, whatever the hint holds.
-  if (h < n - 1 && c >= ax[h] && c < ax[h + 1]) {
-    *i = h;
-    *f = std::clamp((c - ax[h]) * inv_width[h], 0.0, 1.0);
+  if (in_cell(ax, inv_width, n, *hint, c, f)) {
+    *i = *hint;
     return;
   }
   locate_on(ax, inv_width, n, uniform, inv_step, c, i, f);
@@ -127,7 +133,7 @@ inline WakeField::Cell WakeField::cell_of(const Vec3& p_TB, WakeCellHint* hint) 
   locate(0, table_.x_m.data(), p_TB.x(), hint, &ix, &cell.fx);
   locate(1, table_.y_m.data(), p_TB.y(), hint, &iy, &cell.fy);
   locate(2, table_.z_m.data(), p_TB.z(), hint, &iz, &cell.fz);
-  cell.v = table_.v_TB_mps.data() + (ix * n_[1] + iy) * n_[2] + iz;
+  cell.v = node(ix, iy, iz);
   return cell;
 }
 
@@ -135,16 +141,12 @@ inline bool WakeField::hinted_cell(const Vec3& p_TB, const WakeCellHint& hint,
                                    Cell* cell) const noexcept {
   const std::vector<double>* const axes[3] = {&table_.x_m, &table_.y_m, &table_.z_m};
   double* const f[3] = {&cell->fx, &cell->fy, &cell->fz};
-  std::size_t i[3];
   for (int a = 0; a < 3; ++a) {
-    const double* ax = axes[a]->data();
-    const std::size_t h = hint.cell[a];
-    const double c = p_TB[a];
-    if (!(h < n_[a] - 1 && c >= ax[h] && c < ax[h + 1])) return false;
-    i[a] = h;
-    *f[a] = std::clamp((c - ax[h]) * inv_width_[a][h], 0.0, 1.0);  // as locate_hinted
+    if (!in_cell(axes[a]->data(), inv_width_[a].data(), n_[a], hint.cell[a], p_TB[a], f[a])) {
+      return false;
+    }
   }
-  cell->v = table_.v_TB_mps.data() + (i[0] * n_[1] + i[1]) * n_[2] + i[2];
+  cell->v = node(hint.cell[0], hint.cell[1], hint.cell[2]);
   return true;
 }
 

@@ -73,6 +73,10 @@ class WakeField {
   void locate(int a, const double* nodes, double c, WakeCellHint* hint, std::size_t* i,
               double* f) const noexcept;
   Vec3 blend(const Cell& cell) const noexcept;  // trilinear in the cell
+  // The table's node (ix, iy, iz): WakeTable::index with the axis sizes kept in n_.
+  const Vec3* node(std::size_t ix, std::size_t iy, std::size_t iz) const noexcept {
+    return table_.v_TB_mps.data() + (ix * n_[1] + iy) * n_[2] + iz;
+  }
   bool inside_box(const Vec3& p_TB) const noexcept;
 
   WakeTable table_;
