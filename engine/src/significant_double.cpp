@@ -1,5 +1,6 @@
 #include "aar/significant_double.hpp"
 
+#include <bit>
 #include <cassert>
 #include <cstdint>
 #include <cstdio>
@@ -128,6 +129,70 @@ char* write_with_snprintf(char* first, double v, int digits) {
   return first + n;
 }
 
+// Characters as the bytes of a 128-bit word, the first character in the lowest byte: the layouts
+// of up to ten digits are put together in a register and stored once. Put together in memory
+// from smaller stores and copied out, a text is a load that spans several stores still in the
+// store buffer, and waits for all of them (a store-forwarding stall: about a third of this
+// function's time when it was written that way).
+u128 text_word(std::uint64_t low, std::uint64_t high) {
+  return static_cast<u128>(high) << 64 | low;
+}
+
+// The text `t` with '.' inserted before its character `at` (at most 15).
+u128 insert_point(u128 t, int at) {
+  const u128 below = (static_cast<u128>(1) << (8 * at)) - 1;
+  return (t & below) | (static_cast<u128>('.') << (8 * at)) | ((t & ~below) << 8);
+}
+
+// Writes the n significant digits (1 to 10) of the rounded value d.ddd * 10^x10 in printf's %g
+// layout for `digits` significant digits: the first two digits are `head` (10 to 99), the other
+// eight the digit values of eight_digit_values. Returns one past the end; at most 17 characters
+// written (a sign, ten digits, a point and a five-character exponent).
+char* write_ten(char* first, bool negative, std::uint32_t head, std::uint64_t tail_digits, int n,
+                int x10, int digits) {
+  constexpr std::uint64_t kZeros = 0x3030303030303030ull;  // "00000000"
+  std::uint16_t pair;
+  std::memcpy(&pair, decimal_detail::kDigitPairs + 2 * head, 2);
+  if constexpr (std::endian::native == std::endian::big) {
+    pair = static_cast<std::uint16_t>(pair >> 8 | pair << 8);  // the first digit in the low byte
+  }
+  // The ten digits, then six '0' (digits past n are '0' too).
+  const u128 ten =
+      text_word(pair | (tail_digits | kZeros) << 16, (tail_digits | kZeros) >> 48 | kZeros << 16);
+  u128 t;
+  int length;
+  const bool scientific = x10 < -4 || x10 >= digits;
+  if (scientific) {  // d[.ddd], the exponent after it
+    t = n > 1 ? insert_point(ten, 1) : ten;
+    length = n > 1 ? n + 1 : 1;
+  } else if (x10 >= 0) {
+    if (n <= x10 + 1) {
+      t = ten;  // an integer: its digits, then zeros up to the point
+      length = x10 + 1;
+    } else {
+      t = insert_point(ten, x10 + 1);  // ddd.ddd with the point inside
+      length = n + 1;
+    }
+  } else {                     // 0.ddd to 0.0000ddd
+    const int lead = 1 - x10;  // "0." and -x10 - 1 zeros: 2 to 5 characters
+    const u128 prefix =
+        text_word(0x303030302e30ull, 0) & ((static_cast<u128>(1) << (8 * lead)) - 1);
+    t = prefix | ten << (8 * lead);
+    length = lead + n;  // at most 15
+  }
+  if (negative) {
+    t = t << 8 | '-';
+    ++length;
+  }
+  if constexpr (std::endian::native == std::endian::big) {
+    t = text_word(__builtin_bswap64(static_cast<std::uint64_t>(t >> 64)),
+                  __builtin_bswap64(static_cast<std::uint64_t>(t)));
+  }
+  std::memcpy(first, &t, sizeof t);
+  char* const end = first + length;
+  return scientific ? write_exponent(end, x10) : end;
+}
+
 }  // namespace
 
 char* to_chars_significant(char* first, double v, int digits) noexcept {
@@ -184,21 +249,20 @@ char* to_chars_significant(char* first, double v, int digits) noexcept {
   }
   const int x10 = k + digits - 1;  // the rounded value is d.ddd * 10^x10
 
-  // The digits, left-aligned and padded with zeros to 17 (at least 24 characters readable), and
-  // how many are significant.
-  char s[32];
-  int n;
   if (fast) {
     const std::uint64_t d10 = d * kPow10[10 - digits];  // in [10^9, 10^10)
     const auto head = static_cast<std::uint32_t>(d10 / 100000000);
     const auto tail = static_cast<std::uint32_t>(d10 - std::uint64_t{head} * 100000000);
     const std::uint64_t tail_digits = eight_digit_values(tail);
-    write_pair(s, head);
-    store_eight(s + 2, tail_digits);
-    std::memcpy(s + 10, "00000000000000", 14);
     const int zeros = tail != 0 ? __builtin_clzll(tail_digits) / 8 : 8 + (head % 10 == 0 ? 1 : 0);
-    n = 10 - zeros;
-  } else {
+    return write_ten(first, b.negative, head, tail_digits, 10 - zeros, x10, digits);
+  }
+
+  // The digits, left-aligned and padded with zeros to 17 (at least 24 characters readable), and
+  // how many are significant.
+  char s[32];
+  int n;
+  {
     const std::uint64_t d17 = d * kPow10[17 - digits];  // in [10^16, 10^17)
     const std::uint64_t head = d17 / 10000000000000000ull;
     const std::uint64_t rest = d17 - head * 10000000000000000ull;

@@ -224,14 +224,21 @@ void TimeSeries::finish_stream() {
   static_assert(sizeof(last->text) >= kShortestDoubleMaxChars, "room for any number");
   std::uint64_t bits;
   std::memcpy(&bits, &v, sizeof bits);
-  if (last->bits == bits && last->valid) {
+  if (last->bits != bits) {  // a new value: formatted, not kept
+    last->bits = bits;
+    last->valid = false;
+    return format_double_at(p, v, bits, digits);
+  }
+  if (last->valid) {
     std::memcpy(p, last->text, kShortestDoubleMaxChars);  // fixed size: no length-driven copy
     return p + last->size;
   }
+  // The same value twice running: from now on its text is copied. Only then is the text read
+  // back: a copy of the bytes just written is a load that waits for their stores to land (a
+  // store-forwarding stall), which a value that changes every row should not pay.
   char* const end = format_double_at(p, v, bits, digits);
   std::memcpy(last->text, p, kShortestDoubleMaxChars);
   last->size = static_cast<unsigned char>(end - p);
-  last->bits = bits;
   last->valid = true;
   return end;
 }

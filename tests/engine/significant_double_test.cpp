@@ -115,6 +115,11 @@ TEST(SignificantDouble, WritesTheKnownTextsOfSpecialAndTypicalValues) {
   EXPECT_EQ(ours(600.0, 10), "600");
   EXPECT_EQ(ours(1e10, 10), "1e+10");
   EXPECT_EQ(ours(5e-324, 10), "4.940656458e-324");
+  // The longest texts of up to ten digits: a sign, four zeros after the point and ten digits
+  // (16 characters), and a sign, ten digits and a three-digit exponent (17).
+  EXPECT_EQ(ours(-0.0001234567891, 10), "-0.0001234567891");
+  EXPECT_EQ(ours(-1.234567891e-100, 10), "-1.234567891e-100");
+  EXPECT_EQ(ours(-9876543210.0, 10), "-9876543210");
   EXPECT_EQ(ours(1.7976931348623157e308, 17), "1.7976931348623157e+308");
   EXPECT_EQ(ours(-1.2345678901234567e-300, 17), "-1.2345678901234568e-300");  // its 17 digits
 }

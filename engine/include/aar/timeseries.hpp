@@ -88,11 +88,11 @@ class TimeSeries {
   std::string to_csv() const;
 
  private:
-  // The text of the previous value of a numeric column: an unchanged value (a constant channel)
-  // is copied instead of formatted again.
+  // The previous value of a numeric column and, once it has repeated, its text: an unchanged
+  // value (a constant channel) is copied instead of formatted again.
   struct LastText {
     std::uint64_t bits = 0;
-    bool valid = false;
+    bool valid = false;  // whether `text` is the text of `bits`
     unsigned char size = 0;
     char text[32];
   };
