@@ -129,37 +129,63 @@ char* write_with_snprintf(char* first, double v, int digits) {
   return first + n;
 }
 
-// Characters as the bytes of a 128-bit word, the first character in the lowest byte: the layouts
-// of up to ten digits are put together in a register and stored once. Put together in memory
-// from smaller stores and copied out, a text is a load that spans several stores still in the
-// store buffer, and waits for all of them (a store-forwarding stall: about a third of this
-// function's time when it was written that way).
-u128 text_word(std::uint64_t low, std::uint64_t high) {
-  return static_cast<u128>(high) << 64 | low;
+// A text of up to 16 characters as two words, the first character in the lowest byte of `lo`:
+// the layouts of up to ten digits are put together in registers and stored once. Put together in
+// memory from smaller stores and copied out, a text is a load that spans several stores still in
+// the store buffer, and waits for all of them (a store-forwarding stall: about a third of this
+// function's time when it was written that way). Two 64-bit words, not one 128-bit integer:
+// a shift of a 128-bit integer by a variable count is a dozen instructions.
+struct Text16 {
+  std::uint64_t lo;
+  std::uint64_t hi;
+};
+
+// The text `t` with '.' inserted before its character `at` (1 to 15); its last character is lost.
+Text16 insert_point(Text16 t, int at) {
+  if (at < 8) {
+    const std::uint64_t below = (std::uint64_t{1} << (8 * at)) - 1;
+    return {(t.lo & below) | std::uint64_t{'.'} << (8 * at) | (t.lo & ~below) << 8,
+            t.hi << 8 | t.lo >> 56};
+  }
+  const std::uint64_t below = (std::uint64_t{1} << (8 * (at - 8))) - 1;
+  return {t.lo, (t.hi & below) | std::uint64_t{'.'} << (8 * (at - 8)) | (t.hi & ~below) << 8};
 }
 
-// The text `t` with '.' inserted before its character `at` (at most 15).
-u128 insert_point(u128 t, int at) {
-  const u128 below = (static_cast<u128>(1) << (8 * at)) - 1;
-  return (t & below) | (static_cast<u128>('.') << (8 * at)) | ((t & ~below) << 8);
+// The text `t` after `count` (1 to 7) characters, given as the low bytes of `prefix`.
+Text16 after_prefix(Text16 t, int count, std::uint64_t prefix) {
+  const int bits = 8 * count;
+  return {t.lo << bits | prefix, t.hi << bits | t.lo >> (64 - bits)};
 }
 
-// Writes the n significant digits (1 to 10) of the rounded value d.ddd * 10^x10 in printf's %g
-// layout for `digits` significant digits: the first two digits are `head` (10 to 99), the other
-// eight the digit values of eight_digit_values. Returns one past the end; at most 17 characters
-// written (a sign, ten digits, a point and a five-character exponent).
-char* write_ten(char* first, bool negative, std::uint32_t head, std::uint64_t tail_digits, int n,
-                int x10, int digits) {
+void store(char* p, Text16 t) {
+  if constexpr (std::endian::native == std::endian::big) {
+    t = {__builtin_bswap64(t.lo), __builtin_bswap64(t.hi)};
+  }
+  std::memcpy(p, &t.lo, 8);
+  std::memcpy(p + 8, &t.hi, 8);
+}
+
+// Writes d (10^(digits-1) <= d < 10^digits, digits at most 10), the rounded value d.ddd * 10^x10,
+// in printf's %g layout for `digits` significant digits. Returns one past the end; at most 17
+// characters are written (a sign, ten digits, a point and a five-character exponent).
+[[gnu::always_inline]] inline char* write_ten(char* first, bool negative, std::uint64_t d, int x10,
+                                              int digits) {
+  const std::uint64_t d10 = d * kPow10[10 - digits];  // in [10^9, 10^10)
+  const auto head = static_cast<std::uint32_t>(d10 / 100000000);
+  const auto tail = static_cast<std::uint32_t>(d10 - std::uint64_t{head} * 100000000);
+  const std::uint64_t tail_digits = eight_digit_values(tail);
+  // The significant digits: ten less the trailing zeros.
+  const int n = 10 - (tail != 0 ? __builtin_clzll(tail_digits) / 8 : 8 + (head % 10 == 0 ? 1 : 0));
   constexpr std::uint64_t kZeros = 0x3030303030303030ull;  // "00000000"
   std::uint16_t pair;
   std::memcpy(&pair, decimal_detail::kDigitPairs + 2 * head, 2);
   if constexpr (std::endian::native == std::endian::big) {
     pair = static_cast<std::uint16_t>(pair >> 8 | pair << 8);  // the first digit in the low byte
   }
-  // The ten digits, then six '0' (digits past n are '0' too).
-  const u128 ten =
-      text_word(pair | (tail_digits | kZeros) << 16, (tail_digits | kZeros) >> 48 | kZeros << 16);
-  u128 t;
+  // The ten digits, then six '0' (the digits past n are '0' too).
+  const std::uint64_t eight = tail_digits | kZeros;
+  const Text16 ten = {pair | eight << 16, eight >> 48 | kZeros << 16};
+  Text16 t;
   int length;
   const bool scientific = x10 < -4 || x10 >= digits;
   if (scientific) {  // d[.ddd], the exponent after it
@@ -175,28 +201,21 @@ char* write_ten(char* first, bool negative, std::uint32_t head, std::uint64_t ta
     }
   } else {                     // 0.ddd to 0.0000ddd
     const int lead = 1 - x10;  // "0." and -x10 - 1 zeros: 2 to 5 characters
-    const u128 prefix =
-        text_word(0x303030302e30ull, 0) & ((static_cast<u128>(1) << (8 * lead)) - 1);
-    t = prefix | ten << (8 * lead);
+    t = after_prefix(ten, lead, 0x303030302e30ull & ((std::uint64_t{1} << (8 * lead)) - 1));
     length = lead + n;  // at most 15
   }
   if (negative) {
-    t = t << 8 | '-';
+    t = after_prefix(t, 1, '-');
     ++length;
   }
-  if constexpr (std::endian::native == std::endian::big) {
-    t = text_word(__builtin_bswap64(static_cast<std::uint64_t>(t >> 64)),
-                  __builtin_bswap64(static_cast<std::uint64_t>(t)));
-  }
-  std::memcpy(first, &t, sizeof t);
+  store(first, t);
   char* const end = first + length;
   return scientific ? write_exponent(end, x10) : end;
 }
 
-}  // namespace
-
-char* to_chars_significant(char* first, double v, int digits) noexcept {
-  assert(digits >= 1 && digits <= 17);
+// to_chars_significant for every value and digit count: the exact rounding where the fast one
+// cannot tell, and snprintf where neither is proven.
+[[gnu::noinline]] char* to_chars_general(char* first, double v, int digits) {
   const DoubleBits b = double_bits(v);
   if (char* end = write_zero_or_non_finite(first, b)) {
     return end;
@@ -250,12 +269,7 @@ char* to_chars_significant(char* first, double v, int digits) noexcept {
   const int x10 = k + digits - 1;  // the rounded value is d.ddd * 10^x10
 
   if (fast) {
-    const std::uint64_t d10 = d * kPow10[10 - digits];  // in [10^9, 10^10)
-    const auto head = static_cast<std::uint32_t>(d10 / 100000000);
-    const auto tail = static_cast<std::uint32_t>(d10 - std::uint64_t{head} * 100000000);
-    const std::uint64_t tail_digits = eight_digit_values(tail);
-    const int zeros = tail != 0 ? __builtin_clzll(tail_digits) / 8 : 8 + (head % 10 == 0 ? 1 : 0);
-    return write_ten(first, b.negative, head, tail_digits, 10 - zeros, x10, digits);
+    return write_ten(first, b.negative, d, x10, digits);
   }
 
   // The digits, left-aligned and padded with zeros to 17 (at least 24 characters readable), and
@@ -314,6 +328,35 @@ char* to_chars_significant(char* first, double v, int digits) noexcept {
   }
   std::memcpy(first, buf, kSignificantDoubleMaxChars);
   return first + (p - buf);
+}
+
+}  // namespace
+
+char* to_chars_significant(char* first, double v, int digits) noexcept {
+  assert(digits >= 1 && digits <= 17);
+  // The common case on its own, with few registers to save: up to ten digits of a normal double
+  // that the upper 64 bits of the power of ten round (to_chars_general does the same steps).
+  std::uint64_t bits;
+  std::memcpy(&bits, &v, sizeof bits);
+  const int biased_exponent = static_cast<int>((bits >> 52) & 0x7ff);
+  if (digits <= 10 && biased_exponent != 0 && biased_exponent != 0x7ff) {
+    const std::uint64_t c = (bits & ((std::uint64_t{1} << 52) - 1)) | (std::uint64_t{1} << 52);
+    const int q = biased_exponent - 1075;
+    int k = floor_log10_pow2(q + 52) - (digits - 1);
+    std::uint64_t d;
+    std::uint64_t integer;
+    if (k >= kPow10InvMinK && k + 1 <= kPow10InvMaxK && round_fast(c, q, k, &d, &integer)) {
+      const std::uint64_t limit = kPow10[digits];
+      if (integer < limit || round_fast(c, q, ++k, &d, &integer)) {
+        if (d == limit) {
+          d = kPow10[digits - 1];
+          ++k;
+        }
+        return write_ten(first, (bits >> 63) != 0, d, k + digits - 1, digits);
+      }
+    }
+  }
+  return to_chars_general(first, v, digits);
 }
 
 }  // namespace aar
