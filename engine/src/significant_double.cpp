@@ -330,12 +330,10 @@ void store(char* p, Text16 t) {
   return first + (p - buf);
 }
 
-}  // namespace
-
-char* to_chars_significant(char* first, double v, int digits) noexcept {
-  assert(digits >= 1 && digits <= 17);
-  // The common case on its own, with few registers to save: up to ten digits of a normal double
-  // that the upper 64 bits of the power of ten round (to_chars_general does the same steps).
+// The common case on its own, with few registers to save: up to ten digits of a normal double
+// that the upper 64 bits of the power of ten round (to_chars_general does the same steps, and the
+// rest).
+[[gnu::always_inline]] inline char* to_chars_fast(char* first, double v, int digits) noexcept {
   std::uint64_t bits;
   std::memcpy(&bits, &v, sizeof bits);
   const int biased_exponent = static_cast<int>((bits >> 52) & 0x7ff);
@@ -357,6 +355,17 @@ char* to_chars_significant(char* first, double v, int digits) noexcept {
     }
   }
   return to_chars_general(first, v, digits);
+}
+
+}  // namespace
+
+char* to_chars_significant(char* first, double v, int digits) noexcept {
+  assert(digits >= 1 && digits <= 17);
+  // The time history's default, with its digit count a constant the compiler folds in.
+  if (digits == 10) {
+    return to_chars_fast(first, v, 10);
+  }
+  return to_chars_fast(first, v, digits);
 }
 
 }  // namespace aar
