@@ -362,8 +362,8 @@ void store(char* p, Text16 t) {
 char* to_chars_significant(char* first, double v, int digits) noexcept {
   assert(digits >= 1 && digits <= 17);
   // The time history's default, with its digit count a constant the compiler folds in.
-  if (digits == 10) {
-    return to_chars_fast(first, v, 10);
+  if (digits == kSignificantDoubleFoldedDigits) {
+    return to_chars_fast(first, v, kSignificantDoubleFoldedDigits);
   }
   return to_chars_fast(first, v, digits);
 }

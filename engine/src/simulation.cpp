@@ -14,6 +14,7 @@
 #include "aar/mesh_collision.hpp"
 #include "aar/ownship.hpp"
 #include "aar/pilot.hpp"
+#include "aar/significant_double.hpp"
 #include "aar/tanker_path.hpp"
 #include "aar/trim.hpp"
 #include "aar/units.hpp"
@@ -102,6 +103,8 @@ class Simulation::EventFirer final : public Action {
 };
 
 Simulation::Simulation(const ScenarioSpec& spec) : spec_(spec) {
+  static_assert(SimulationSpec::kDefaultOutputDigits == kSignificantDoubleFoldedDigits,
+                "the formatter's folded fast path is for the default digit count: change both");
   series_.set_digits(spec_.simulation.output_digits);
   WorldParams wp;
   wp.fixed_dt_s = 1.0 / spec_.simulation.physics_rate_hz;

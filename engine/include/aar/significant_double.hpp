@@ -29,6 +29,10 @@ namespace aar {
 /// Enough room for any text to_chars_significant writes ("-1.2345678901234567e-308" is 24).
 constexpr std::size_t kSignificantDoubleMaxChars = 24;
 
+/// The digit count with its own copy of the fast path, its limits folded into constants: the time
+/// history's default (SimulationSpec::kDefaultOutputDigits, which simulation.cpp checks is this).
+constexpr int kSignificantDoubleFoldedDigits = 10;
+
 /// Writes `v` with `digits` significant digits (1 to 17) at `first` and returns one past its last
 /// character (no terminating NUL). `first` must have room for kSignificantDoubleMaxChars
 /// characters: all of them may be written, and those after the returned end are unspecified.
