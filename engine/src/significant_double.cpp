@@ -132,9 +132,10 @@ char* write_with_snprintf(char* first, double v, int digits) {
 // A text of up to 16 characters as two words, the first character in the lowest byte of `lo`:
 // the layouts of up to ten digits are put together in registers and stored once. Put together in
 // memory from smaller stores and copied out, a text is a load that spans several stores still in
-// the store buffer, and waits for all of them (a store-forwarding stall: about a third of this
-// function's time when it was written that way). Two 64-bit words, not one 128-bit integer:
-// a shift of a 128-bit integer by a variable count is a dozen instructions.
+// the store buffer, and waits for all of them (a store-forwarding stall: a third of this
+// function's profile samples fell on that copy, and a loop over a run's values is 7 % faster
+// without it, docs/performance.md). Two 64-bit words, not one 128-bit integer: a shift of a
+// 128-bit integer by a variable count is a dozen instructions.
 struct Text16 {
   std::uint64_t lo;
   std::uint64_t hi;
