@@ -1,10 +1,9 @@
 #include "aar/ownship.hpp"
 
-#include <algorithm>
 #include <cstdio>
-#include <cstring>
 
 #include "aar/flight_model.hpp"
+#include "aar/same_bits.hpp"
 #include "aar/units.hpp"
 #include "aar/world.hpp"
 
@@ -17,17 +16,10 @@ Ownship::Ownship(const AircraftParams& params, RigidBody* body, EventLog* events
   in_.engines = engines_;
 }
 
-namespace {
-// Whether two plain structs of doubles hold the same bits (+0 and -0, or two NaNs, are not taken
-// for each other: a reuse must never change a result).
-template <class T>
-bool same_bits(const T& a, const T& b) {
-  return std::memcmp(&a, &b, sizeof(T)) == 0;
-}
-// Only doubles (Eigen's fixed-size vectors of three are three doubles), so no padding bytes.
+// refresh_inputs compares these with same_bits: only doubles (Eigen's fixed-size vectors of three
+// are three doubles), so no padding bytes.
 static_assert(sizeof(Airflow) == 13 * sizeof(double), "Airflow: 4 air-state + 3 x 3 doubles");
 static_assert(sizeof(OwnshipControls) == 5 * sizeof(double), "OwnshipControls: 5 doubles");
-}  // namespace
 
 const OwnshipInputs& Ownship::refresh_inputs() {
   // What air_data reads (the body state and the airflow) and what the aero coefficients read

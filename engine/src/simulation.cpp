@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <filesystem>
 #include <stdexcept>
 
@@ -14,6 +13,7 @@
 #include "aar/mesh_collision.hpp"
 #include "aar/ownship.hpp"
 #include "aar/pilot.hpp"
+#include "aar/same_bits.hpp"
 #include "aar/significant_double.hpp"
 #include "aar/tanker_path.hpp"
 #include "aar/trim.hpp"
@@ -340,7 +340,7 @@ void Simulation::build_ownship() {
       PilotTarget pt;
       pt.p_W_m = T.p_W_point(p_TB_target);
       pt.v_W_mps = T.v_W_point(p_TB_target);
-      if (!memo.valid || std::memcmp(memo.R_W_TB.data(), T.R_W_TB.data(), sizeof(Mat3)) != 0) {
+      if (!memo.valid || !same_bits(memo.R_W_TB, T.R_W_TB)) {
         memo.psi_rad = euler_321_psi(T.R_W_TB.transpose());
         memo.R_W_TB = T.R_W_TB;
         memo.valid = true;
@@ -399,8 +399,7 @@ void Simulation::add_columns() {
       const Vec3 p_TB = T.R_W_TB.transpose() * (b->p_W_point(p_OB_uarrsi) - T.p_W_m);
       r->dp_TB_uarrsi_m = p_TB - p_TB_contact_;
       r->tanker_p_W_m = T.p_W_m;
-      if (!r->tanker_euler_valid ||
-          std::memcmp(r->tanker_R_W_TB.data(), T.R_W_TB.data(), sizeof(Mat3)) != 0) {
+      if (!r->tanker_euler_valid || !same_bits(r->tanker_R_W_TB, T.R_W_TB)) {
         r->tanker_euler = euler_321_from_dcm(T.R_W_TB.transpose());
         r->tanker_R_W_TB = T.R_W_TB;
         r->tanker_euler_valid = true;

@@ -13,7 +13,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
 #include <filesystem>
 #include <limits>
 #include <map>
@@ -35,10 +34,12 @@
 #include "aar/boom/coordinates_memo.hpp"
 #include "aar/bullet_conversions.hpp"
 #include "aar/plugin_api.hpp"
+#include "aar/same_bits.hpp"
 #include "aar/units.hpp"
 
 namespace {
 
+using aar::same_bits;
 using aar::Vec3;
 using aar::boom::BoomModel;
 using aar::boom::BoomParams;
@@ -98,11 +99,7 @@ struct ConstraintRecord {
   LatchPhase phase = LatchPhase::kFree;
 };
 
-/// Bitwise equality of two trivially copyable values of the same type (no padding in them).
-template <typename T>
-bool same_bits(const T& a, const T& b) {
-  return std::memcmp(&a, &b, sizeof(T)) == 0;
-}
+// same_bits compares joint states.
 static_assert(sizeof(aar::boom::JointState) == 6 * sizeof(double), "JointState has no padding");
 
 /// What the law computed in this substep's pre-tick: the shadow of the same substep evaluates the
