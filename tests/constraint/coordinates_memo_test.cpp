@@ -61,9 +61,12 @@ TEST(CoordinatesMemo, EveryAnswerIsThatOfTheStateAskedFor) {
     EXPECT_EQ(got.J_TB, nozzle_jacobian_TB(c, asked[i].q())) << i;
     EXPECT_EQ(memo.evaluations(), evaluations[i]) << i;
   }
-  // The one-ulp rate changes the analytical rates: a memo keyed on the coordinates only would
-  // have returned a's.
-  EXPECT_NE(memo(g, rot, a).q_a.x_dot_mps, memo(g, rot, b).q_a.x_dot_mps);
+  // A memo keyed on the coordinates only would give a's rates for a state that differs from a in
+  // its rates alone. (Not with b: whether one ulp in a rate survives the rotation to the analytical
+  // rates depends on rounding, and with -march=x86-64-v3 it does not.)
+  JointState faster = a;
+  faster.x_dot_mps = a.x_dot_mps + 0.25;
+  EXPECT_NE(memo(g, rot, a).q_a.x_dot_mps, memo(g, rot, faster).q_a.x_dot_mps);
   memo.clear();
   const long before = memo.evaluations();
   memo(g, rot, a);
