@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 #include <stdexcept>
 
@@ -153,22 +154,30 @@ inline bool WakeField::hinted_cell(const Vec3& p_TB, const WakeCellHint& hint,
 inline Vec3 WakeField::blend(const Cell& cell) const noexcept {
   const std::size_t nz = n_[2], ny_nz = n_[1] * nz;
   // The eight corners as plain doubles (a Vec3 is three packed doubles), at offsets along x
-  // (ny*nz nodes), y (nz) and z (1); lerps in z, then y, then x, component by component.
+  // (ny*nz nodes), y (nz) and z (1); lerps in z, then y, then x. Components x and y go as one
+  // pair (two lanes of a 16-byte vector, the same multiplications and additions in each lane as
+  // one component alone, so the same bits), z on its own.
+  typedef double Pair __attribute__((vector_size(16)));
   const double* v = cell.v->data();
   const std::size_t dy = 3 * nz, dx = 3 * ny_nz;
   const double fx = cell.fx, fy = cell.fy, fz = cell.fz;
   const double gx = 1 - fx, gy = 1 - fy, gz = 1 - fz;
-  double out[3];
-  for (int d = 0; d < 3; ++d) {
-    const double c00 = v[d] * gz + v[3 + d] * fz;
-    const double c01 = v[dy + d] * gz + v[dy + 3 + d] * fz;
-    const double c10 = v[dx + d] * gz + v[dx + 3 + d] * fz;
-    const double c11 = v[dx + dy + d] * gz + v[dx + dy + 3 + d] * fz;
-    const double c0 = c00 * gy + c01 * fy;
-    const double c1 = c10 * gy + c11 * fy;
-    out[d] = c0 * gx + c1 * fx;
-  }
-  return Vec3(out[0], out[1], out[2]);
+  auto pair = [v](std::size_t at) {
+    Pair p;
+    std::memcpy(&p, v + at, sizeof p);
+    return p;
+  };
+  const Pair c00 = pair(0) * gz + pair(3) * fz;
+  const Pair c01 = pair(dy) * gz + pair(dy + 3) * fz;
+  const Pair c10 = pair(dx) * gz + pair(dx + 3) * fz;
+  const Pair c11 = pair(dx + dy) * gz + pair(dx + dy + 3) * fz;
+  const Pair xy = (c00 * gy + c01 * fy) * gx + (c10 * gy + c11 * fy) * fx;
+  const double z00 = v[2] * gz + v[5] * fz;
+  const double z01 = v[dy + 2] * gz + v[dy + 5] * fz;
+  const double z10 = v[dx + 2] * gz + v[dx + 5] * fz;
+  const double z11 = v[dx + dy + 2] * gz + v[dx + dy + 5] * fz;
+  const double z = (z00 * gy + z01 * fy) * gx + (z10 * gy + z11 * fy) * fx;
+  return Vec3(xy[0], xy[1], z);
 }
 
 Vec3 WakeField::interpolate_TB(const Vec3& p_TB) const noexcept {
