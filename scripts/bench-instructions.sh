@@ -33,10 +33,23 @@ if [ "${1:-}" = "--top" ]; then
 fi
 from_s=${BENCH_FROM_S:-10}
 to_s=${BENCH_TO_S:-30}
+if ! [[ "$top" =~ ^[0-9]+$ ]]; then
+  echo "bench-instructions: --top takes a count of functions, found '$top'" >&2
+  exit 2
+fi
+if ! python3 -c 'import sys; a, b = float(sys.argv[1]), float(sys.argv[2]); sys.exit(not 0 < a < b)' \
+  "$from_s" "$to_s" 2>/dev/null; then
+  echo "bench-instructions: BENCH_FROM_S and BENCH_TO_S must be seconds with 0 < FROM < TO," \
+    "found FROM '$from_s', TO '$to_s'" >&2
+  exit 2
+fi
 if ! command -v valgrind >/dev/null || ! command -v callgrind_annotate >/dev/null; then
   sudo=()
   [ "$(id -u)" = 0 ] || sudo=(sudo)
-  "${sudo[@]}" apt-get install -y -q valgrind >/dev/null
+  echo "bench-instructions: installing valgrind" >&2
+  "${sudo[@]}" apt-get update -qq
+  "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends \
+    valgrind >/dev/null
 fi
 bin=${BOOMSIM:-./build/boomsim}
 [ -n "${BOOMSIM:-}" ] || scripts/build.sh release >/dev/null
@@ -49,7 +62,7 @@ for m in analytical constraint; do
       valgrind --tool=callgrind --callgrind-out-file="$run.callgrind" "$bin" run "$scenario" \
         --quiet --boom "$m" --out "$run" --set "simulation.duration_s=$d" \
         --set "simulation.output_format=$format" "$@" 2>"$run.valgrind" || {
-        cat "$run.valgrind" >&2
+        grep -v '^==[0-9]*==' "$run.valgrind" >&2 || true  # boomsim's own message, not valgrind's
         echo "bench-instructions: the run ($m, $format, ${d} s) failed" >&2
         exit 1
       }
