@@ -155,8 +155,9 @@ inline Vec3 WakeField::blend(const Cell& cell) const noexcept {
   const std::size_t nz = n_[2], ny_nz = n_[1] * nz;
   // The eight corners as plain doubles (a Vec3 is three packed doubles), at offsets along x
   // (ny*nz nodes), y (nz) and z (1); lerps in z, then y, then x. Components x and y go as one
-  // pair (two lanes of a 16-byte vector, the same multiplications and additions in each lane as
-  // one component alone, so the same bits), z on its own.
+  // pair (two lanes of a 16-byte vector, GCC's and Clang's vector extension: the same
+  // multiplications and additions in each lane as one component alone, so the same bits), z on
+  // its own.
   typedef double Pair __attribute__((vector_size(16)));
   const double* v = cell.v->data();
   const std::size_t dy = 3 * nz, dx = 3 * ny_nz;
