@@ -86,27 +86,32 @@ void AnalyticalBoomAction::apply(const aar::SubstepContext& ctx) {
   }
 }
 
-void AnalyticalBoomAction::add_coordinate_columns(aar::TimeSeries& ts, const BoomCoordinates* q) {
+void AnalyticalBoomAction::add_shared_columns(aar::TimeSeries& ts, const BoomCoordinates* q,
+                                              const aar::Vec3* F_OB_N, const aar::Vec3* M_OB_Nm,
+                                              const double* F_rmp, const double* M_rmp,
+                                              const LatchPhase* phase) {
   ts.add_column("boom_theta_rad", &q->theta_rad);
   ts.add_column("boom_psi_rad", &q->psi_rad);
   ts.add_column("boom_x_m", &q->x_m);
   ts.add_column("boom_theta_dot_radps", &q->theta_dot_radps);
   ts.add_column("boom_psi_dot_radps", &q->psi_dot_radps);
   ts.add_column("boom_x_dot_mps", &q->x_dot_mps);
+  const char* const axis[] = {"x", "y", "z"};
+  for (int i = 0; i < 3; ++i) {
+    ts.add_column(std::string("F_OB_boom_") + axis[i] + "_N", &(*F_OB_N)[i]);
+  }
+  for (int i = 0; i < 3; ++i) {
+    ts.add_column(std::string("M_OB_boom_") + axis[i] + "_Nm", &(*M_OB_Nm)[i]);
+  }
+  ts.add_column("F_rmp", F_rmp);
+  ts.add_column("M_rmp", M_rmp);
+  ts.add_text_column("state", [phase] { return std::string(phase_name(*phase)); });
 }
 
 void AnalyticalBoomAction::add_columns(aar::TimeSeries& ts) const {
   const BoomStep* s = &last_;
-  add_coordinate_columns(ts, &s->coordinates);
-  ts.add_column("F_OB_boom_x_N", &s->F_OB_applied_N[0]);
-  ts.add_column("F_OB_boom_y_N", &s->F_OB_applied_N[1]);
-  ts.add_column("F_OB_boom_z_N", &s->F_OB_applied_N[2]);
-  ts.add_column("M_OB_boom_x_Nm", &s->M_OB_applied_Nm[0]);
-  ts.add_column("M_OB_boom_y_Nm", &s->M_OB_applied_Nm[1]);
-  ts.add_column("M_OB_boom_z_Nm", &s->M_OB_applied_Nm[2]);
-  ts.add_column("F_rmp", &s->F_rmp);
-  ts.add_column("M_rmp", &s->M_rmp);
-  ts.add_text_column("state", [s] { return std::string(phase_name(s->phase)); });
+  add_shared_columns(ts, &s->coordinates, &s->F_OB_applied_N, &s->M_OB_applied_Nm, &s->F_rmp,
+                     &s->M_rmp, &s->phase);
 }
 
 }  // namespace aar::boom

@@ -464,19 +464,9 @@ class BoomPlugin final : public aar::PluginInstance, public aar::StepObserver {
 
   void add_constraint_columns(aar::TimeSeries& ts) const {
     const ConstraintRecord* r = &rec_;
-    aar::boom::AnalyticalBoomAction::add_coordinate_columns(ts, &r->coordinates);
+    aar::boom::AnalyticalBoomAction::add_shared_columns(
+        ts, &r->coordinates, &r->F_OB_boom_N, &r->M_OB_boom_Nm, &r->F_rmp, &r->M_rmp, &r->phase);
     const char* axis[] = {"x", "y", "z"};
-    for (int i = 0; i < 3; ++i) {
-      const std::string a = axis[i];
-      ts.add_column("F_OB_boom_" + a + "_N", &r->F_OB_boom_N[i]);
-    }
-    for (int i = 0; i < 3; ++i) {
-      const std::string a = axis[i];
-      ts.add_column("M_OB_boom_" + a + "_Nm", &r->M_OB_boom_Nm[i]);
-    }
-    ts.add_column("F_rmp", &r->F_rmp);
-    ts.add_column("M_rmp", &r->M_rmp);
-    ts.add_text_column("state", [r] { return std::string(phase_name(r->phase)); });
     for (int i = 0; i < 3; ++i) {
       const std::string a = axis[i];
       ts.add_column("F_OB_shadow_" + a + "_N", &r->shadow.F_OB_paper_N[i]);

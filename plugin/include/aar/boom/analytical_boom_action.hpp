@@ -43,9 +43,13 @@ class AnalyticalBoomAction final : public aar::Action {
 
   /// Adds the boom's output columns (boom_theta_rad ... M_rmp, state) to `ts`.
   void add_columns(aar::TimeSeries& ts) const;
-  /// The six coordinate columns both boom models write (boom_theta_rad, boom_psi_rad, boom_x_m
-  /// and their rates), reading `q` in place: it must outlive the series' sampling.
-  static void add_coordinate_columns(aar::TimeSeries& ts, const BoomCoordinates* q);
+  /// The columns both boom models write, in this order: the six coordinates (boom_theta_rad,
+  /// boom_psi_rad, boom_x_m and their rates), F_OB_boom_{x,y,z}_N, M_OB_boom_{x,y,z}_Nm, F_rmp,
+  /// M_rmp and the latch state. Each is read in place: what the pointers point to must outlive
+  /// the series' sampling.
+  static void add_shared_columns(aar::TimeSeries& ts, const BoomCoordinates* q,
+                                 const aar::Vec3* F_OB_N, const aar::Vec3* M_OB_Nm,
+                                 const double* F_rmp, const double* M_rmp, const LatchPhase* phase);
 
  private:
   aar::RigidBody* ownship_;
