@@ -1,6 +1,7 @@
 # wake_trim: the E-7A trimmed at the default refuelling condition (FL250, 280 KCAS, 65 t, ISA, no
 # wind; docs/references.md §6) in free air and at the contact position behind the KC-30A
-# (190 t, same track and speed), in the committed default wake table.
+# (190 t, same track and speed), in the committed default wake table. The boom section (model:
+# none, its nominal geometry) gives the contact point and applies no loads.
 # Expected outcome: `boomsim trim` prints both trims side by side. At contact (UARRSI on the nozzle
 # of the nominal boom: pivot (-24.5, 0, 0) m, 30 deg down, 14.5 m) the downwash at the CG is
 # 3.7 m/s (docs/references.md §4.4 estimates about 4), the relative wind comes about 1 deg from
@@ -40,3 +41,5 @@ tanker:
   wake:
     table: ../assets/wake/kc30a_fl250_280kcas_190t.wake
     fade_distance_m: 50
+boom:
+  model: none   # the nominal boom gives the contact point; no boom loads (the ownship flies free)

@@ -71,5 +71,25 @@ TEST(BoomsimTrimWake, BadTankerSectionExitsWithStatus2AndTheLocation) {
   EXPECT_NE(r.output.find("tanker.wake.table"), std::string::npos) << r.output;
 }
 
+TEST(BoomsimTrimWake, WithoutABoomThereIsNoContactPointAndTheTrimIsInFreeAirOnly) {
+  TempDir d;
+  write_file(d / "s.yaml",
+             "simulation: {duration_s: 1}\n"
+             "ownship:\n  aircraft: " +
+                 source_path("assets/aircraft/e7a.yaml").string() +
+                 "\n  mass_kg: 65000\n"
+                 "  altitude_ft: 25000\n  speed_kcas: 280\n  heading_deg: 0\n"
+                 "tanker:\n  path: straight\n  start_north_m: 100\n  speed_kcas: 280\n"
+                 "  altitude_ft: 25000\n  heading_deg: 0\n  mass_kg: 190000\n  wake:\n    table: " +
+                 source_path("assets/wake/kc30a_fl250_280kcas_190t.wake").string() + "\n");
+  const auto r = run_boomsim("trim " + (d / "s.yaml").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("no boom: section, hence no contact point"), std::string::npos)
+      << r.output;
+  EXPECT_EQ(r.output.find("in wake"), std::string::npos) << r.output;
+  double theta[3];
+  EXPECT_FALSE(row_values(r.output, "theta (alpha to path)", theta)) << r.output;
+}
+
 }  // namespace
 }  // namespace aar::test

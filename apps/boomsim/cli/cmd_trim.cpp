@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -87,7 +88,14 @@ Command register_trim(CLI::App& app) {
     const aar::TrimSpec ts = fc.trim_spec();
     j["aircraft"] = p.name;
     const bool in_wake = spec.tanker && spec.tanker->wake && spec.forces.wake;
-    if (!in_wake) {
+    const std::optional<aar::Vec3> contact_TB = sim.contact_point_TB();
+    if (in_wake && !contact_TB) {
+      std::fprintf(stderr,
+                   "boomsim trim: warning: %s has a tanker wake but no boom: section, hence no "
+                   "contact point: the trim is in free air only\n",
+                   args->scenario.c_str());
+    }
+    if (!in_wake || !contact_TB) {
       const aar::TrimResult t = aar::trim(p, ts);
       if (args->json) {
         j["free_air"] = trim_json(t);
@@ -108,7 +116,7 @@ Command register_trim(CLI::App& app) {
       std::fprintf(stderr, "boomsim trim: warning: %s\n", w.c_str());
     }
     const aar::WakeTrimComparison cmp =
-        aar::trim_free_air_and_at_contact(p, ts, field, sim.contact_point_TB());
+        aar::trim_free_air_and_at_contact(p, ts, field, *contact_TB);
     if (args->json) {
       j["free_air"] = trim_json(cmp.free_air);
       j["at_contact"] = contact_trim_json(cmp);

@@ -102,16 +102,85 @@ struct LawMemo {
 };
 
 /// What the host knows of the geometry (the boom section must agree with it).
-aar::boom::HostGeometry host_geometry(const aar::PluginContext& ctx) {
+aar::boom::HostGeometry host_geometry(const aar::PluginSetup& setup) {
   aar::boom::HostGeometry h;
-  if (!ctx.uarrsi_source.empty()) {
-    h.p_OB_uarrsi_m = ctx.p_OB_uarrsi_m;
-    h.uarrsi_source = ctx.uarrsi_source;
+  if (!setup.uarrsi_source.empty()) {
+    h.p_OB_uarrsi_m = setup.p_OB_uarrsi_m;
+    h.uarrsi_source = setup.uarrsi_source;
   }
-  h.p_TB_pivot_m = ctx.p_TB_boom_pivot_m;
-  h.pivot_source = ctx.boom_pivot_source;
+  h.p_TB_pivot_m = setup.p_TB_boom_pivot_m;
+  h.pivot_source = setup.boom_pivot_source;
   return h;
 }
+
+/// The boom's model: its section as read and validated, constant for the run.
+class BoomPluginModel final : public aar::PluginModel {
+ public:
+  explicit BoomPluginModel(const aar::PluginSetup& setup)
+      : spec_(aar::boom::read_boom_section(setup.section, host_geometry(setup))),
+        loads_enabled_(setup.loads_enabled) {
+    if (spec_.model == BoomModel::kConstraint && !setup.has_tanker_path) {
+      throw setup.section.error("model", "constraint in a scenario without a tanker path",
+                                "a tanker (the constraint boom is carried by its kinematic body)");
+    }
+  }
+  const aar::boom::BoomSpec& spec() const { return spec_; }
+  bool loads_enabled() const { return loads_enabled_; }
+
+  std::string model_name() const override {
+    const char* names[] = {"none", "analytical", "constraint"};
+    return names[static_cast<int>(spec_.model)];
+  }
+  std::vector<aar::ParameterInfo> parameters() const override {
+    std::vector<aar::ParameterInfo> out;
+    for (const aar::boom::TuningParameter& t : aar::boom::kTuningParameters) {
+      out.push_back({std::string(t.key), std::string(t.unit), t.min, t.max, true});
+    }
+    return out;
+  }
+  std::optional<std::pair<std::size_t, std::string>> first_refused_change(
+      const std::vector<aar::ParameterChange>& changes) const override {
+    BoomParams p = spec_.params;
+    for (std::size_t i = 0; i < changes.size(); ++i) {
+      try {
+        if (!set_tuning(&p, changes[i].key, changes[i].value)) {
+          return std::make_pair(i, "not a run-time parameter of the boom");
+        }
+      } catch (const std::invalid_argument& bad) {
+        return std::make_pair(i, std::string(bad.what()));
+      }
+    }
+    return std::nullopt;
+  }
+  // The constraint boom is light against the ownship: the iterative solver diverges for it, the
+  // direct one is exact (docs/constraint-boom.md).
+  aar::SolverKind solver() const override {
+    return spec_.model == BoomModel::kConstraint ? aar::SolverKind::kMlcpDantzig
+                                                 : aar::SolverKind::kSequentialImpulse;
+  }
+  aar::Vec3 contact_point_TB() const override {
+    const aar::boom::BoomGeometry& g = spec_.params.geometry;
+    return Vec3(g.p_TB_pivot_m +
+                aar::boom::R_TB_TP(g) * aar::boom::p_TP_nozzle(g, 0.0, 0.0, g.nominal_x_m));
+  }
+  // Latched at the start: the massless analytical loads, fully ramped in (the constraint boom's
+  // weight and inertia are carried by its support force, so they are the same).
+  std::optional<std::pair<Vec3, Vec3>> initial_loads_OB(
+      const aar::RigidBodyState& ownship, const aar::TankerState& tanker) const override {
+    if (spec_.initial != aar::boom::InitialLatch::kLatched || !loads_enabled_ ||
+        spec_.model == BoomModel::kNone) {
+      return std::nullopt;
+    }
+    const aar::boom::BoomLoads L = aar::boom::latched_loads(
+        spec_.params, aar::boom::to_kinematics(tanker), aar::boom::to_kinematics(ownship));
+    return std::make_pair(L.F_OB_N, L.M_OB_Nm);
+  }
+  std::unique_ptr<aar::PluginInstance> instantiate(aar::PluginContext& ctx) const override;
+
+ private:
+  aar::boom::BoomSpec spec_;
+  bool loads_enabled_ = true;
+};
 
 /// Places the boom's collision objects at the start of every substep, after the boom model has
 /// run (registered after it), from the pose the model gives.
@@ -133,18 +202,17 @@ class BoomCollisionAction final : public aar::Action {
 
 class BoomPlugin final : public aar::PluginInstance, public aar::StepObserver {
  public:
-  explicit BoomPlugin(aar::PluginContext& ctx)
+  BoomPlugin(const BoomPluginModel& model, aar::PluginContext& ctx)
       : world_(ctx.world),
         ownship_(ctx.ownship),
         events_(ctx.events),
-        spec_(aar::boom::read_boom_section(ctx.section, host_geometry(ctx))),
+        spec_(model.spec()),
         params_(spec_.params),
         rot_(aar::boom::geometry_rotations(params_.geometry)),
-        loads_enabled_(ctx.loads_enabled) {
+        loads_enabled_(model.loads_enabled()) {
     if (spec_.model == BoomModel::kConstraint) {
       if (ctx.tanker_path == nullptr) {
-        throw ctx.section.error("model", "constraint in a scenario without a tanker path",
-                                "a tanker (the constraint boom is carried by its kinematic body)");
+        throw std::invalid_argument("the constraint boom needs the tanker's path");
       }
       build_constraint(ctx);
     } else {
@@ -163,23 +231,6 @@ class BoomPlugin final : public aar::PluginInstance, public aar::StepObserver {
     if (action_) world_.remove_action(action_.get());
     // ConstraintBoom unregisters itself and removes its bodies in its destructor.
   }
-  std::string_view name() const override { return "boom"; }
-  bool latched() const override {
-    const LatchPhase phase = action_ ? action_->model().latch().phase : latch_.phase;
-    return phase == LatchPhase::kLatched;
-  }
-  // The massless analytical loads, fully ramped in (for the runner's trim at contact; the
-  // constraint boom's weight and inertia are carried by its support force, so it is the same).
-  std::optional<std::pair<aar::Vec3, aar::Vec3>> latched_loads_OB(
-      const aar::RigidBodyState& ownship, const aar::TankerState& tanker) const override {
-    if (!loads_enabled_ || spec_.model == BoomModel::kNone) {
-      return std::nullopt;
-    }
-    const aar::boom::BoomLoads L = aar::boom::latched_loads(
-        params_, aar::boom::to_kinematics(tanker), aar::boom::to_kinematics(ownship));
-    return std::make_pair(L.F_OB_N, L.M_OB_Nm);
-  }
-
   bool command(std::string_view command, double t_s) override {
     (void)t_s;  // takes effect at the next substep, like a scheduled disconnect
     if (command != "disconnect") return false;
@@ -189,14 +240,6 @@ class BoomPlugin final : public aar::PluginInstance, public aar::StepObserver {
       command_pending_ = true;
     }
     return true;
-  }
-
-  std::vector<std::string> tunable_parameters() const override {
-    std::vector<std::string> keys;
-    for (const aar::boom::TuningParameter& t : aar::boom::kTuningParameters) {
-      keys.emplace_back(t.key);
-    }
-    return keys;
   }
 
   bool set_parameter(const std::string& key, double value) override {
@@ -209,15 +252,7 @@ class BoomPlugin final : public aar::PluginInstance, public aar::StepObserver {
     return true;
   }
 
-  std::optional<aar::Vec3> contact_point_TB() const override {
-    const aar::boom::BoomGeometry& g = params_.geometry;
-    return Vec3(g.p_TB_pivot_m +
-                aar::boom::R_TB_TP(g) * aar::boom::p_TP_nozzle(g, 0.0, 0.0, g.nominal_x_m));
-  }
-
   void write_summary(nlohmann::ordered_json& summary) const override {
-    const char* names[] = {"none", "analytical", "constraint"};
-    summary["boom_model"] = names[static_cast<int>(spec_.model)];
     summary["boom_loads_applied"] = loads_enabled_ && spec_.model != BoomModel::kNone;
     summary["time_latched_s"] = time_latched_s_;
     summary["latch_count"] = latch_count_;
@@ -514,8 +549,12 @@ class BoomPlugin final : public aar::PluginInstance, public aar::StepObserver {
   double max_drift_m_ = 0.0;
 };
 
+std::unique_ptr<aar::PluginInstance> BoomPluginModel::instantiate(aar::PluginContext& ctx) const {
+  return std::make_unique<BoomPlugin>(*this, ctx);
+}
+
 }  // namespace
 
-AAR_REGISTER_PLUGIN("boom", [](aar::PluginContext& ctx) -> aar::PluginInstance* {
-  return new BoomPlugin(ctx);
+AAR_REGISTER_PLUGIN("boom", [](const aar::PluginSetup& setup) -> aar::PluginModel* {
+  return new BoomPluginModel(setup);
 })

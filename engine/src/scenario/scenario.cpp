@@ -222,12 +222,8 @@ ScenarioSpec load_scenario(const std::string& path, const std::vector<std::strin
   if (const auto t = root.optional_map("tanker")) {
     spec.tanker = read_tanker_spec(*t);
   }
-  if (const auto b = root.optional_map("boom")) {
-    spec.has_boom = true;
-    // Peek at the model (the plugin reads the whole section strictly when it is built).
-    const YamlMap peek(b->node(), "boom", b->source_of());
-    spec.boom_model = peek.string_or("model", "analytical");
-  }
+  // The boom plugin reads its own section, strictly, when its model is loaded.
+  spec.has_boom = root.optional_map("boom").has_value();
   if (const auto p = root.optional_map("pilot")) {
     spec.pilot = read_pilot(*p);
   }

@@ -67,9 +67,8 @@ PluginLibrary PluginLibrary::load(const std::string& name,
       " in any of these directories (set BOOMSIM_PLUGIN_PATH to add one):" + tried.str());
 }
 
-PluginLibrary::InstancePtr PluginLibrary::create(PluginContext& ctx) const {
-  PluginInstance* p = entry_->create(ctx);
-  return InstancePtr(p, entry_->destroy);
+std::unique_ptr<PluginModel> PluginLibrary::load_model(const PluginSetup& setup) const {
+  return std::unique_ptr<PluginModel>(entry_->load(setup));
 }
 
 }  // namespace aar

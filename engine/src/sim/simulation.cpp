@@ -29,13 +29,6 @@ namespace {
 const char* kAxes[3] = {"x", "y", "z"};
 constexpr double kOwnshipHullSlab_m = 0.0;  // HullParams::max_child_length_m of the ownship
 
-// The boom's nominal contact point when the plugin does not say: docs/references.md's defaults
-// (pivot (-24.5, 0, 0) m, 14.5 m of boom at 30 deg below the tanker's horizontal, straight aft).
-Vec3 default_contact_point_TB() {
-  const double e = units::deg_to_rad(30.0), L = 14.5;
-  return Vec3(-24.5 - L * std::cos(e), 0.0, L * std::sin(e));
-}
-
 }  // namespace
 
 // Throttle activity of whatever flies the ownship (pilot or script).
@@ -92,7 +85,8 @@ class Simulation::EventFirer final : public Action {
         s_->events_.add(t, "parameter_change", e.set_key, "value=" + format_double(e.set_value));
         if (s_->boom_) {
           try {
-            s_->boom_->set_parameter(e.set_key.substr(5), e.set_value);
+            s_->boom_->set_parameter(e.set_key.substr(s_->boom_library_->name().size() + 1),
+                                     e.set_value);
           } catch (const std::invalid_argument& bad) {
             throw InputError(e.where, e.set_key + ": " + bad.what());
           }
@@ -109,19 +103,29 @@ Simulation::Simulation(const ScenarioSpec& spec) : spec_(spec) {
   WorldParams wp;
   wp.fixed_dt_s = 1.0 / spec_.simulation.physics_rate_hz;
   wp.gravity_mps2 = spec_.forces.gravity ? units::kG0 : 0.0;
-  if (spec_.has_boom) {
-    boom_model_ = spec_.boom_model;
-  }
-  if (boom_model_ == "constraint") {
-    wp.solver = SolverKind::kMlcpDantzig;  // direct solver: exact for a light boom (docs)
-  }
-  world_ = std::make_unique<World>(wp);
   for (const auto& e : spec_.events) {
     if ((e.kind == ScenarioEvent::Kind::kSet || e.kind == ScenarioEvent::Kind::kBoom) &&
         !spec_.has_boom) {
       throw InputError(e.where, "a boom event in a scenario without a boom: section");
     }
   }
+  std::optional<AircraftParams> aircraft;
+  if (spec_.ownship) {
+    aircraft = load_aircraft(spec_.ownship->aircraft_path);
+  }
+  if (spec_.has_boom) {
+    if (!aircraft) {
+      throw spec_.document->root().error("boom", "a boom without an ownship",
+                                         "an ownship: section (the boom latches onto it)");
+    }
+    if (!spec_.tanker) {
+      throw spec_.document->root().error("boom", "a boom without a tanker",
+                                         "a tanker: section (the boom hangs from it)");
+    }
+    load_boom_model(*aircraft);
+    wp.solver = boom_model_->solver();  // the boom's bodies and joints say what they need
+  }
+  world_ = std::make_unique<World>(wp);
   firer_ = std::make_unique<EventFirer>(this);
   world_->add_action(firer_.get());
 
@@ -136,7 +140,55 @@ Simulation::Simulation(const ScenarioSpec& spec) : spec_(spec) {
   if (spec_.tanker) {
     tanker_path_ = std::make_unique<TankerPath>(spec_.tanker->path);
   }
-  build_ownship();
+  build_ownship(*aircraft);
+}
+
+void Simulation::load_boom_model(const AircraftParams& aircraft) {
+  boom_library_.emplace(PluginLibrary::load("boom"));
+  PluginSetup setup{spec_.document->root().map(boom_library_->name())};
+  setup.scenario_dir = std::filesystem::path(spec_.source_file).parent_path();
+  setup.has_tanker_path = static_cast<bool>(spec_.tanker);
+  setup.loads_enabled = spec_.forces.boom;
+  setup.p_OB_uarrsi_m = aircraft.p_OB_uarrsi_m;
+  setup.uarrsi_source =
+      aircraft.mesh ? mesh_node_source(aircraft.mesh->file, "uarrsi")
+                    : "the aircraft file " + aircraft.source_file + " (points.p_OB_uarrsi_m)";
+  if (spec_.tanker && spec_.tanker->mesh) {
+    setup.p_TB_boom_pivot_m = tanker_geometry(*spec_.tanker->mesh).p_TB_boom_pivot;
+    setup.boom_pivot_source = mesh_node_source(spec_.tanker->mesh->file, "boom_pivot");
+  }
+  boom_model_ = boom_library_->load_model(setup);
+  p_TB_contact_ = boom_model_->contact_point_TB();
+
+  // A parameter change names one of the parameters the boom declares tunable, and the boom takes
+  // the changes in their order: refused here, before anything runs, with the message it would
+  // have when fired.
+  const std::string prefix = boom_library_->name() + ".";
+  std::vector<std::string> tunable;
+  for (const ParameterInfo& p : boom_model_->parameters()) {
+    if (p.tunable) tunable.push_back(p.key);
+  }
+  std::vector<ParameterChange> changes;
+  std::vector<const ScenarioEvent*> change_events;
+  for (const auto& e : spec_.events) {
+    if (e.kind != ScenarioEvent::Kind::kSet) continue;
+    const std::string key =
+        e.set_key.rfind(prefix, 0) == 0 ? e.set_key.substr(prefix.size()) : std::string();
+    if (key.empty() || std::find(tunable.begin(), tunable.end(), key) == tunable.end()) {
+      std::string list;
+      for (const auto& k : tunable) {
+        list += " " + prefix + k;
+      }
+      throw InputError(e.where, "events.set.key", "'" + e.set_key + "'",
+                       "one of the " + boom_library_->name() + "'s run-time parameters:" + list);
+    }
+    changes.push_back({key, e.set_value});
+    change_events.push_back(&e);
+  }
+  if (const auto refused = boom_model_->first_refused_change(changes)) {
+    const ScenarioEvent& e = *change_events.at(refused->first);
+    throw InputError(e.where, e.set_key + ": " + refused->second);
+  }
 }
 
 Simulation::~Simulation() {
@@ -155,13 +207,16 @@ TankerState Simulation::tanker_now() const {
   return tanker_path_ ? tanker_path_->state(world_->time_s()) : TankerState{};
 }
 
-Vec3 Simulation::contact_point_TB() const {
+std::optional<Vec3> Simulation::contact_point_TB() const {
   return p_TB_contact_;
 }
 
-void Simulation::build_ownship() {
+std::string Simulation::boom_model() const {
+  return boom_model_ ? boom_model_->model_name() : "none";
+}
+
+void Simulation::build_ownship(const AircraftParams& aircraft) {
   const FlightCondition& fc = *spec_.ownship;
-  const AircraftParams aircraft = load_aircraft(fc.aircraft_path);
   TrimSpec ts = fc.trim_spec();
   const bool at_contact = spec_.initial.kind == InitialSpec::Kind::kRelativeToContact;
   TankerState T0;
@@ -218,57 +273,7 @@ void Simulation::build_ownship() {
 
   // Our columns first (t_s leads), then the boom plugin's.
   add_columns();
-  if (spec_.has_boom) {
-    if (!tanker_path_) {
-      throw spec_.document->root().error("boom", "a boom without a tanker",
-                                         "a tanker: section (the boom hangs from it)");
-    }
-    boom_library_.emplace(PluginLibrary::load("boom"));
-    // A first instance, on throw-away outputs, tells where the contact point is and what the boom
-    // pulls when latched there; the real one is created once the ownship sits at its start (the
-    // constraint boom builds its bodies and joints around the ownship as it finds it).
-    TimeSeries probe_series;
-    EventLog probe_events;
-    PluginContext ctx = plugin_context(aircraft, probe_series, probe_events);
-    // The probe never steps: it needs no collision objects.
-    ctx.ownship_shape = nullptr;
-    probe_boom_ = boom_library_->create(ctx);
-    p_TB_contact_ = probe_boom_->contact_point_TB().value_or(default_contact_point_TB());
-    // A parameter change names one of the parameters the boom declares tunable at run time.
-    const std::vector<std::string> tunable = probe_boom_->tunable_parameters();
-    for (const auto& e : spec_.events) {
-      if (e.kind == ScenarioEvent::Kind::kSet &&
-          (e.set_key.rfind("boom.", 0) != 0 ||
-           std::find(tunable.begin(), tunable.end(), e.set_key.substr(5)) == tunable.end())) {
-        std::string list;
-        for (const auto& k : tunable) {
-          list += " boom." + k;
-        }
-        throw InputError(e.where, "events.set.key", "'" + e.set_key + "'",
-                         "one of the boom's run-time parameters:" + list);
-      }
-    }
-    // The parameter changes, applied in their order to a throw-away instance: a value the boom
-    // refuses is refused here, before anything runs, with the message it would have when fired.
-    if (std::any_of(spec_.events.begin(), spec_.events.end(),
-                    [](const ScenarioEvent& e) { return e.kind == ScenarioEvent::Kind::kSet; })) {
-      TimeSeries check_series;
-      EventLog check_events;
-      PluginContext check_ctx = plugin_context(aircraft, check_series, check_events);
-      check_ctx.ownship_shape = nullptr;
-      const PluginLibrary::InstancePtr check = boom_library_->create(check_ctx);
-      for (const auto& e : spec_.events) {
-        try {
-          if (e.kind == ScenarioEvent::Kind::kSet) {
-            check->set_parameter(e.set_key.substr(5), e.set_value);
-          }
-        } catch (const std::invalid_argument& bad) {
-          throw InputError(e.where, e.set_key + ": " + bad.what());
-        }
-      }
-    }
-  } else {
-    p_TB_contact_ = default_contact_point_TB();
+  if (!boom_model_) {
     series_.add_text_column(
         "state", [] { return std::string("free"); }, kLatchStateCodes);
   }
@@ -277,7 +282,7 @@ void Simulation::build_ownship() {
   if (at_contact) {
     const Mat3& R_W_TB = T0.R_W_TB;
     const Vec3& p_OB_uarrsi = aircraft.p_OB_uarrsi_m;
-    const Vec3 p_TB_uarrsi = p_TB_contact_ + spec_.initial.dp_TB_m;
+    const Vec3 p_TB_uarrsi = *p_TB_contact_ + spec_.initial.dp_TB_m;
     auto place = [&](double theta_rad) {
       RigidBodyState b;
       b.R_W_OB = R_W_TB * dcm_2(theta_rad).transpose();  // the tanker's attitude, pitched by theta
@@ -301,11 +306,11 @@ void Simulation::build_ownship() {
         air->w_OB_wake_radps = w.w_OB_wake_radps;
       };
     }
-    if (probe_boom_ && probe_boom_->latched() && spec_.forces.boom) {
-      // Latched at the start: the trim balances the boom's loads too (its telescope spring pushes
-      // the ownship aft at the nominal extension).
+    if (boom_model_ && boom_model_->initial_loads_OB(guess, T0)) {
+      // The boom pulls at the start (latched, its telescope spring pushes the ownship aft at the
+      // nominal extension): the trim balances its loads too.
       ts.external_loads = [this, T0](const RigidBodyState& b, Vec3* F, Vec3* M) {
-        if (const auto L = probe_boom_->latched_loads_OB(b, T0)) {
+        if (const auto L = boom_model_->initial_loads_OB(b, T0)) {
           *F += L->first;
           *M += L->second;
         }
@@ -338,10 +343,17 @@ void Simulation::build_ownship() {
                                         : "the tanker has no mesh (tanker.mesh)"));
   }
   ownship_->schedule = control_schedule(spec_.events);
-  if (probe_boom_) {
-    probe_boom_.reset();
-    PluginContext ctx = plugin_context(aircraft, series_, events_);
-    boom_ = boom_library_->create(ctx);
+  if (boom_model_) {
+    // Created once the ownship sits at its start: the constraint boom builds its bodies and
+    // joints around the ownship as it finds it. Its columns follow ours (t_s leads).
+    PluginContext ctx{*world_,
+                      *body_,
+                      [this] { return tanker_now(); },
+                      series_,
+                      events_,
+                      tanker_path_.get(),
+                      ownship_shape_.get()};
+    boom_ = boom_model_->instantiate(ctx);
   }
   trim_summary_["alpha_rad"] = t.alpha_rad;
   trim_summary_["theta_rad"] = t.theta_rad;
@@ -352,7 +364,7 @@ void Simulation::build_ownship() {
   trim_summary_["with_boom_loads"] = static_cast<bool>(ts.external_loads);
 
   if (spec_.pilot.model == PilotSpec::Model::kHoldPosition) {
-    const Vec3 p_TB_target = p_TB_contact_ + spec_.pilot.target_offset_TB_m;
+    const Vec3 p_TB_target = *p_TB_contact_ + spec_.pilot.target_offset_TB_m;
     // The heading is the tanker's, an atan2 of its attitude: kept for the last attitude (its bits
     // as key), since on a straight the attitude does not change.
     struct HeadingMemo {
@@ -382,35 +394,11 @@ void Simulation::build_ownship() {
   }
 }
 
-PluginContext Simulation::plugin_context(const AircraftParams& aircraft, TimeSeries& outputs,
-                                         EventLog& events) {
-  PluginContext ctx{*world_,
-                    *body_,
-                    [this] { return tanker_now(); },
-                    outputs,
-                    events,
-                    spec_.document->root().map("boom"),
-                    std::filesystem::path(spec_.source_file).parent_path(),
-                    tanker_path_.get(),
-                    spec_.forces.boom,
-                    aircraft.p_OB_uarrsi_m,
-                    aircraft.mesh
-                        ? mesh_node_source(aircraft.mesh->file, "uarrsi")
-                        : "the aircraft file " + aircraft.source_file + " (points.p_OB_uarrsi_m)",
-                    std::nullopt,
-                    "",
-                    ownship_shape_.get()};
-  if (spec_.tanker && spec_.tanker->mesh) {
-    ctx.p_TB_boom_pivot_m = tanker_geometry(*spec_.tanker->mesh).p_TB_boom_pivot;
-    ctx.boom_pivot_source = mesh_node_source(spec_.tanker->mesh->file, "boom_pivot");
-  }
-  return ctx;
-}
-
 void Simulation::add_columns() {
   TimeSeries& ts = series_;
   RowValues* r = &row_;
   const bool with_tanker = ownship_ && tanker_path_;
+  const bool with_contact = with_tanker && p_TB_contact_;
   ts.set_before_sample([this, r] {
     if (r->held) {
       r->held = false;  // hold_state_columns: this row has the state read then
@@ -450,10 +438,12 @@ void Simulation::add_columns() {
   ts.add_column("elevator_rad", &o->controls().elevator_rad);
   ts.add_column("aileron_rad", &o->controls().aileron_rad);
   ts.add_column("stabiliser_rad", &o->controls().stabiliser_rad);
-  if (with_tanker) {
+  if (with_contact) {
     for (int i = 0; i < 3; ++i) {
       ts.add_column(std::string("dp_TB_uarrsi_") + kAxes[i] + "_m", &r->dp_TB_uarrsi_m[i]);
     }
+  }
+  if (with_tanker) {
     for (int i = 0; i < 3; ++i) {
       ts.add_column(std::string("tanker_p_W_") + kAxes[i] + "_m", &r->tanker_p_W_m[i]);
     }
@@ -485,7 +475,7 @@ void Simulation::read_state_columns() {
     const TankerState T = tanker_now();
     const Vec3 p_TB =
         T.R_W_TB.transpose() * (b->p_W_point(ownship_->params().p_OB_uarrsi_m) - T.p_W_m);
-    r->dp_TB_uarrsi_m = p_TB - p_TB_contact_;
+    r->dp_TB_uarrsi_m = p_TB_contact_ ? Vec3(p_TB - *p_TB_contact_) : Vec3::Zero();
     r->tanker_p_W_m = T.p_W_m;
     if (!r->tanker_euler_valid || !same_bits(r->tanker_R_W_TB, T.R_W_TB)) {
       r->tanker_euler = euler_321_from_dcm(T.R_W_TB.transpose());
@@ -505,7 +495,7 @@ void Simulation::step(std::int64_t n) {
 }
 
 void Simulation::write_summary(nlohmann::ordered_json& summary) const {
-  summary["boom_model"] = boom_model_;
+  summary["boom_model"] = boom_model();
   if (workload_) {
     const PilotWorkload wl = workload_->meter.workload();
     summary["pilot_workload"] = {
@@ -517,8 +507,8 @@ void Simulation::write_summary(nlohmann::ordered_json& summary) const {
   if (!trim_summary_.empty()) {
     summary["trim"] = trim_summary_;
   }
-  if (tanker_path_) {
-    summary["contact_point_TB_m"] = {p_TB_contact_.x(), p_TB_contact_.y(), p_TB_contact_.z()};
+  if (p_TB_contact_) {
+    summary["contact_point_TB_m"] = {p_TB_contact_->x(), p_TB_contact_->y(), p_TB_contact_->z()};
   }
   nlohmann::ordered_json assets;
   if (spec_.ownship) {

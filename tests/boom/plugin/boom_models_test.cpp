@@ -62,7 +62,8 @@ struct Host {
   EventLog events;
   std::unique_ptr<HoldAndExcite> hold;
   const PluginLibrary lib = PluginLibrary::load("boom");
-  PluginLibrary::InstancePtr plugin{nullptr, [](PluginInstance*) {}};
+  std::unique_ptr<PluginModel> model;
+  std::unique_ptr<PluginInstance> plugin;
 
   explicit Host(SolverKind solver, const Vec3& uarrsi_offset_TB = Vec3::Zero())
       : world(WorldParams{1.0 / 240.0, 0.0, solver, 10}) {
@@ -84,16 +85,14 @@ struct Host {
   void create(const std::string& yaml, bool loads_enabled = true, bool with_path = true) {
     const YamlFile f = YamlFile::parse(yaml, "s.yaml");
     const TankerPath* p = &path;
-    PluginContext ctx{world,
-                      *ownship,
-                      [this, p] { return p->state(world.time_s()); },
-                      outputs,
-                      events,
-                      f.root().map("boom"),
-                      ".",
-                      with_path ? p : nullptr,
-                      loads_enabled};
-    plugin = lib.create(ctx);
+    PluginSetup setup{f.root().map("boom")};
+    setup.scenario_dir = ".";
+    setup.has_tanker_path = with_path;
+    setup.loads_enabled = loads_enabled;
+    model = lib.load_model(setup);
+    PluginContext ctx{world,   *ownship, [this, p] { return p->state(world.time_s()); },
+                      outputs, events,   with_path ? p : nullptr};
+    plugin = model->instantiate(ctx);
   }
   void substeps(int n) {
     for (int i = 0; i < n; ++i) {
@@ -169,7 +168,7 @@ TEST(BoomModels, ConstraintJointForceMatchesTheShadowExactMapping) {
     // The same statistic per axis in the summary.
     nlohmann::ordered_json j;
     h.plugin->write_summary(j);
-    EXPECT_EQ(j["boom_model"], "constraint");
+    EXPECT_EQ(h.model->model_name(), "constraint");
     EXPECT_LT(j["boom_joint_vs_shadow_exact_rms_rel"]["x"].get<double>(), 2e-6 * mass);
     EXPECT_EQ(j["latch_count"], 1);
     EXPECT_NEAR(j["time_latched_s"].get<double>(), 8.0, 1e-9);
@@ -189,7 +188,7 @@ TEST(BoomModels, ModelNoneAppliesNoLoadButRunsTheLatchLogic) {
   EXPECT_EQ(h.events.count("disconnect", "command"), 1);
   nlohmann::ordered_json j;
   h.plugin->write_summary(j);
-  EXPECT_EQ(j["boom_model"], "none");
+  EXPECT_EQ(h.model->model_name(), "none");
   EXPECT_EQ(j["disconnects"]["command"], 1);
   EXPECT_NEAR(j["time_latched_s"].get<double>(), 0.5, 1.5 / 240);
 }
@@ -270,11 +269,10 @@ TEST(BoomModels, SetParameterChangesKxFromTheNextSubstep) {
 TEST(BoomModels, ContactPointIsTheNominalNozzle) {
   Host h(SolverKind::kSequentialImpulse);
   h.create("boom:\n  model: analytical\n");
-  const auto p = h.plugin->contact_point_TB();
-  ASSERT_TRUE(p.has_value());
-  EXPECT_LT((*p - kContactTB).norm(), 1e-12);
-  EXPECT_NEAR(p->x(), -37.057, 1e-3);
-  EXPECT_NEAR(p->z(), 7.25, 1e-12);
+  const Vec3 p = h.model->contact_point_TB();
+  EXPECT_LT((p - kContactTB).norm(), 1e-12);
+  EXPECT_NEAR(p.x(), -37.057, 1e-3);
+  EXPECT_NEAR(p.z(), 7.25, 1e-12);
 }
 
 TEST(BoomModels, ConstraintWithoutTankerPathIsAnInputError) {

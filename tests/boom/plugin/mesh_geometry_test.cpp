@@ -29,7 +29,8 @@ struct LatchedBoom {
   TimeSeries outputs;
   EventLog events;
   RigidBody* ownship = nullptr;
-  PluginLibrary::InstancePtr plugin{nullptr, [](PluginInstance*) {}};
+  std::unique_ptr<PluginModel> model;
+  std::unique_ptr<PluginInstance> plugin;
 
   LatchedBoom(const PluginLibrary& lib, const std::string& section_yaml, const Vec3& p_OB_uarrsi,
               const std::string& uarrsi_source, const Vec3& p_TB_uarrsi) {
@@ -37,11 +38,13 @@ struct LatchedBoom {
     s.p_W_m = p_TB_uarrsi - p_OB_uarrsi;  // level, at rest, tanker at the origin
     ownship = &world.add_body(std::make_unique<RigidBody>(test::e7a_reference_mass(), s));
     const YamlFile f = YamlFile::parse(section_yaml, "s.yaml");
-    PluginContext ctx{
-        world, *ownship, [] { return TankerState{}; }, outputs, events, f.root().map("boom"), "."};
-    ctx.p_OB_uarrsi_m = p_OB_uarrsi;
-    ctx.uarrsi_source = uarrsi_source;
-    plugin = lib.create(ctx);
+    PluginSetup setup{f.root().map("boom")};
+    setup.scenario_dir = ".";
+    setup.p_OB_uarrsi_m = p_OB_uarrsi;
+    setup.uarrsi_source = uarrsi_source;
+    model = lib.load_model(setup);
+    PluginContext ctx{world, *ownship, [] { return TankerState{}; }, outputs, events};
+    plugin = model->instantiate(ctx);
     world.step_substeps(1);
     outputs.sample();
   }

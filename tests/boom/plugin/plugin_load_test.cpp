@@ -8,6 +8,8 @@
 
 #include <cmath>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "aar/io/input_error.hpp"
 #include "support/test_support.hpp"
@@ -27,9 +29,8 @@ struct Host {
     s.p_W_m = Vec3(-24.5 - 14.5 * c, 0, 14.5 * sn) - Vec3(10.8, 0, -2.0);
     ownship = &world.add_body(std::make_unique<RigidBody>(test::e7a_reference_mass(), s));
   }
-  PluginContext context(const YamlMap& section) {
-    return PluginContext{world,   *ownship, [] { return TankerState{}; }, outputs, events,
-                         section, "."};
+  PluginContext context() {
+    return PluginContext{world, *ownship, [] { return TankerState{}; }, outputs, events};
   }
 };
 
@@ -39,9 +40,11 @@ TEST(PluginLoad, LoadsTheBoomAndRunsIt) {
   const YamlFile f = YamlFile::parse(
       "boom:\n  model: analytical\n  initial_state: latched\n  disconnect_at_s: [0.5]\n", "s.yaml");
   Host host;
-  PluginContext ctx = host.context(f.root().map("boom"));
-  auto plugin = lib.create(ctx);
-  EXPECT_EQ(plugin->name(), "boom");
+  PluginSetup setup{f.root().map("boom")};
+  const std::unique_ptr<PluginModel> model = lib.load_model(setup);
+  EXPECT_EQ(model->model_name(), "analytical");
+  PluginContext ctx = host.context();
+  auto plugin = model->instantiate(ctx);
   for (const char* col :
        {"boom_theta_rad", "boom_psi_rad", "boom_x_m", "boom_theta_dot_radps", "boom_psi_dot_radps",
         "boom_x_dot_mps", "F_OB_boom_x_N", "F_OB_boom_y_N", "F_OB_boom_z_N", "M_OB_boom_x_Nm",
@@ -72,15 +75,60 @@ TEST(PluginLoad, LoadsTheBoomAndRunsIt) {
 TEST(PluginLoad, BadSectionIsAnInputErrorFromThePlugin) {
   const PluginLibrary lib = PluginLibrary::load("boom");
   const YamlFile f = YamlFile::parse("boom:\n  model: analytical\n  K_x_N_per_m: -1\n", "s.yaml");
-  Host host;
-  PluginContext ctx = host.context(f.root().map("boom"));
+  PluginSetup setup{f.root().map("boom")};
   try {
-    lib.create(ctx);
+    lib.load_model(setup);  // no World needed to validate the section
     FAIL() << "no error";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("s.yaml:3:16: boom.K_x_N_per_m: found -1"),
               std::string::npos)
         << e.what();
+  }
+}
+
+TEST(PluginLoad, TheModelDeclaresItsParametersAndChecksChangesWithoutAWorld) {
+  const PluginLibrary lib = PluginLibrary::load("boom");
+  const YamlFile f = YamlFile::parse("boom:\n  model: analytical\n", "s.yaml");
+  PluginSetup setup{f.root().map("boom")};
+  const std::unique_ptr<PluginModel> model = lib.load_model(setup);
+  const std::vector<ParameterInfo> params = model->parameters();
+  ASSERT_EQ(params.size(), 9u);
+  EXPECT_EQ(params[4].key, "K_x_N_per_m");
+  EXPECT_EQ(params[4].unit, "N/m");
+  EXPECT_EQ(params[6].key, "F_rmpinit");
+  EXPECT_EQ(params[6].max, 1.0);
+  // Every declared range is the one the model enforces: its ends are taken, a step beyond refused.
+  for (const ParameterInfo& p : params) {
+    EXPECT_TRUE(p.tunable) << p.key;
+    const double step = 1e-9 * (1.0 + std::abs(p.min));
+    EXPECT_FALSE(model->first_refused_change({{p.key, p.min}})) << p.key;
+    EXPECT_TRUE(model->first_refused_change({{p.key, p.min - step}})) << p.key;
+    if (std::isfinite(p.max)) {
+      EXPECT_FALSE(model->first_refused_change({{p.key, p.max}})) << p.key;
+      EXPECT_TRUE(model->first_refused_change({{p.key, p.max + 1e-9}})) << p.key;
+    }
+  }
+  // Changes are checked in their order, and the first refused one is named.
+  const auto refused = model->first_refused_change(
+      {{"K_x_N_per_m", 4000.0}, {"F_rmpinit", 2.0}, {"B_x_Ns_per_m", -1}});
+  ASSERT_TRUE(refused);
+  EXPECT_EQ(refused->first, 1u);
+  EXPECT_NE(refused->second.find("F_rmpinit: found 2"), std::string::npos) << refused->second;
+  const auto unknown = model->first_refused_change({{"geometry.full_length_m", 20.0}});
+  ASSERT_TRUE(unknown);
+  EXPECT_EQ(unknown->first, 0u);
+}
+
+TEST(PluginLoad, TheModelSaysWhichSolverItsBodiesNeed) {
+  const PluginLibrary lib = PluginLibrary::load("boom");
+  for (const auto& [yaml, solver] :
+       {std::pair{"boom:\n  model: analytical\n", SolverKind::kSequentialImpulse},
+        std::pair{"boom:\n  model: none\n", SolverKind::kSequentialImpulse},
+        std::pair{"boom:\n  model: constraint\n", SolverKind::kMlcpDantzig}}) {
+    const YamlFile f = YamlFile::parse(yaml, "s.yaml");
+    PluginSetup setup{f.root().map("boom")};
+    setup.has_tanker_path = true;
+    EXPECT_EQ(lib.load_model(setup)->solver(), solver) << yaml;
   }
 }
 

@@ -98,7 +98,6 @@ struct ScenarioSpec {
   double untrimmed_throttle = 0.0;
   std::optional<TankerSpec> tanker;
   bool has_boom = false;
-  std::string boom_model;  ///< the boom section's `model` (read again, strictly, by the plugin)
   PilotSpec pilot;
   std::vector<ScenarioEvent> events;
   /// The merged YAML (the plugin reads its section from it when the simulation is built).

@@ -4,16 +4,26 @@
 /// defines it and never includes a plugin header; a plugin is a shared object (MODULE) that
 /// exports one C symbol, `aar_plugin_v1` (AAR_PLUGIN_ENTRY_SYMBOL), of type AarPluginEntryV1.
 ///
+/// A plugin comes in two parts, MuJoCo's mjModel/mjData split:
+///   - a PluginModel, loaded from the plugin's scenario section and what the host knows of the
+///     geometry (PluginSetup), before any World exists: it validates the section, declares its
+///     parameters (key, unit, range, run-time tunable), says which constraint solver its bodies
+///     need, and answers pure queries (contact point, the loads it applies at the start);
+///   - any number of PluginInstances, created from a const model in a World (PluginContext): they
+///     hold the run's state, register actions, observers and output columns, and take commands
+///     and parameter changes.
+///
 /// Both sides are C++ built by the same compiler against the same shared aar_engine, so the entry
 /// passes C++ references (the Gazebo system-plugin model); the ABI version guards the layout.
 ///
 /// In a plugin:
-///   class MyPlugin : public aar::PluginInstance { ... };
-///   AAR_REGISTER_PLUGIN("boom", [](aar::PluginContext& ctx) -> aar::PluginInstance* {
-///     return new MyPlugin(ctx); })
+///   class MyModel : public aar::PluginModel { ... instantiate() returns new MyInstance ... };
+///   AAR_REGISTER_PLUGIN("boom", [](const aar::PluginSetup& s) -> aar::PluginModel* {
+///     return new MyModel(s); })
 
 #include <filesystem>
 #include <functional>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -33,37 +43,56 @@ namespace aar {
 
 class MeshCompoundShape;
 
-/// What the engine gives a plugin when it creates it. Every reference outlives the plugin instance.
+/// What the engine knows when it loads a plugin's model: its section and the geometry the host
+/// already has from the aircraft and tanker files and their meshes. A number the plugin's section
+/// gives as well must agree with it (agree_with_source in mesh_asset.hpp). No World yet.
+struct PluginSetup {
+  explicit PluginSetup(YamlMap plugin_section) : section(std::move(plugin_section)) {}
+  YamlMap section;                          ///< the plugin's own scenario section (read strictly)
+  std::filesystem::path scenario_dir;       ///< for files named relative to the scenario
+  bool has_tanker_path = false;             ///< the scenario has a tanker with a prescribed path
+  bool loads_enabled = true;                ///< scenario forces.boom: false = compute, never apply
+  Vec3 p_OB_uarrsi_m = Vec3::Zero();        ///< the ownship's UARRSI from its CG [m], OB
+  std::string uarrsi_source{};              ///< where it comes from, for messages ("" = not known)
+  std::optional<Vec3> p_TB_boom_pivot_m{};  ///< the tanker's boom pivot from its CG [m], TB
+  std::string boom_pivot_source{};          ///< where it comes from, for messages
+};
+
+/// What the engine gives a plugin instance when it creates one. Every reference outlives it.
 struct PluginContext {
   World& world;                               ///< add actions/observers (later bodies, joints)
   RigidBody& ownship;                         ///< the receiver
   std::function<TankerState()> tanker_state;  ///< the tanker's state now (valid in any callback)
   TimeSeries& outputs;                        ///< add output columns
   EventLog& events;                           ///< log events
-  YamlMap section;                            ///< the plugin's own scenario section (read strictly)
-  std::filesystem::path scenario_dir;         ///< for files named relative to the scenario
   const TankerPath* tanker_path = nullptr;    ///< the tanker's prescribed path (null: no tanker)
-  bool loads_enabled = true;  ///< scenario forces.boom: false = compute, never apply
-
-  // Geometry the host already knows from the aircraft and tanker files and their meshes. A number
-  // the plugin's section gives as well must agree with it (agree_with_source in mesh_asset.hpp).
-  Vec3 p_OB_uarrsi_m = Vec3::Zero();        ///< the ownship's UARRSI from its CG [m], OB
-  std::string uarrsi_source{};              ///< where it comes from, for messages ("" = not known)
-  std::optional<Vec3> p_TB_boom_pivot_m{};  ///< the boom pivot from the tanker CG [m], TB, if known
-  std::string boom_pivot_source{};          ///< where it comes from, for messages
   /// The ownship's convex-hull compound (from its mesh) in the axes of its Bullet body (the
   /// principal frame P), null when its aircraft file names no mesh: then there is no boom-strike
   /// detection. The body itself does not collide in the World.
   const MeshCompoundShape* ownship_shape = nullptr;
 };
 
-/// A created plugin. Its destructor must unregister everything it added to the World (actions,
-/// observers); the engine destroys it before the World. Its TimeSeries columns capture it, so keep
-/// it alive until the last TimeSeries::sample().
+/// One parameter a plugin declares: the key of its section, with the unit in its name.
+struct ParameterInfo {
+  std::string key;   ///< as written in the section ("K_x_N_per_m")
+  std::string unit;  ///< SI, as text ("N/m"; "1" for a pure number)
+  double min = 0.0;  ///< the accepted range, closed at both ends
+  double max = 0.0;
+  bool tunable = false;  ///< may change at run time (a scenario's `set` event, set_parameter)
+};
+
+/// A parameter change at run time: a key of the plugin's section and a value in its units.
+struct ParameterChange {
+  std::string key;
+  double value = 0.0;
+};
+
+/// A created plugin: the run's state. Its destructor must unregister everything it added to the
+/// World (actions, observers); the engine destroys it before the World. Its TimeSeries columns
+/// capture it, so keep it alive until the last TimeSeries::sample().
 class PluginInstance {
  public:
   virtual ~PluginInstance() = default;
-  virtual std::string_view name() const = 0;
   /// Called by the runner once before stepping starts (after every plugin was created).
   virtual void start(double t_s) { (void)t_s; }
   /// A scripted command at time t_s (the scenario's events, e.g. "disconnect"); false if unknown.
@@ -72,55 +101,71 @@ class PluginInstance {
     (void)t_s;
     return false;
   }
-  /// The keys of the plugin's section that set_parameter takes (its run-time tunable
-  /// parameters), as written in the section with their units: the engine refuses a scenario's
-  /// `set` event with any other key before anything runs.
-  virtual std::vector<std::string> tunable_parameters() const { return {}; }
   /// A parameter change at run time: `key` is the key inside the plugin's section (e.g.
-  /// "K_x_N_per_m"), in the section's units; false if the key is unknown or cannot change at run
-  /// time.
+  /// "K_x_N_per_m"), in the section's units; false if the key is not a tunable parameter; throws
+  /// std::invalid_argument for a value the model refuses.
   virtual bool set_parameter(const std::string& key, double value) {
     (void)key;
     (void)value;
     return false;
   }
+  /// Adds the plugin's own keys to summary.json (e.g. "boom_model", latch statistics).
+  virtual void write_summary(nlohmann::ordered_json& summary) const { (void)summary; }
+};
+
+/// A plugin's model, loaded from its section: constant for the run. Loading it throws
+/// aar::InputError (file, line, key, found, expected) on a bad section.
+class PluginModel {
+ public:
+  virtual ~PluginModel() = default;
+  /// Which of the plugin's models the section chose (summary.json's "boom_model").
+  virtual std::string model_name() const = 0;
+  /// Every parameter the plugin declares (the engine refuses a `set` event on any other key, or
+  /// on one that is not tunable, before anything runs).
+  virtual std::vector<ParameterInfo> parameters() const = 0;
+  /// Applies `changes` in their order to a copy of the parameters, as the instance's
+  /// set_parameter would at run time: the index of the first the model refuses and why, or
+  /// nullopt when it takes them all.
+  virtual std::optional<std::pair<std::size_t, std::string>> first_refused_change(
+      const std::vector<ParameterChange>& changes) const = 0;
+  /// The constraint solver the plugin's bodies and joints need in the World.
+  virtual SolverKind solver() const { return SolverKind::kSequentialImpulse; }
   /// The nominal contact point (where the UARRSI sits when latched at the nominal boom state) [m],
   /// tanker body axes from the tanker CG: scenarios place the ownship and the pilot's target there.
-  virtual std::optional<Vec3> contact_point_TB() const { return std::nullopt; }
-  /// True while the boom is latched (at the start: when the scenario starts latched).
-  virtual bool latched() const { return false; }
-  /// The loads the boom would apply, latched and fully ramped in, to an ownship in state `ownship`
-  /// with the tanker in state `tanker`: force [N] and moment about the CG [N m], both OB. The
-  /// runner trims a scenario that starts latched with them. nullopt: the plugin applies no loads.
-  virtual std::optional<std::pair<Vec3, Vec3>> latched_loads_OB(const RigidBodyState& ownship,
+  virtual Vec3 contact_point_TB() const = 0;
+  /// The loads an instance applies at the start to an ownship in state `ownship` with the tanker
+  /// in state `tanker`: force [N] and moment about the CG [N m], both OB (the runner trims the
+  /// start with them). nullopt: none.
+  virtual std::optional<std::pair<Vec3, Vec3>> initial_loads_OB(const RigidBodyState& ownship,
                                                                 const TankerState& tanker) const {
     (void)ownship;
     (void)tanker;
     return std::nullopt;
   }
-  /// Adds the plugin's own keys to summary.json (e.g. "boom_model", latch statistics).
-  virtual void write_summary(nlohmann::ordered_json& summary) const { (void)summary; }
+  /// A new instance in ctx.world (delete it, through its virtual destructor, before the World).
+  virtual std::unique_ptr<PluginInstance> instantiate(PluginContext& ctx) const = 0;
 };
 
 }  // namespace aar
 
-/// Bumped whenever PluginContext, PluginInstance or the entry below change their layout.
-inline constexpr int kAarPluginAbiVersion = 3;
+/// Bumped whenever PluginSetup, PluginContext, PluginModel, PluginInstance or the entry below
+/// change their layout.
+inline constexpr int kAarPluginAbiVersion = 4;
 
 extern "C" {
-/// The one symbol a plugin exports. `create` throws aar::InputError on a bad section.
+/// The one symbol a plugin exports.
 struct AarPluginEntryV1 {
   int abi_version;   ///< kAarPluginAbiVersion when the plugin was built
-  const char* name;  ///< the plugin's name ("boom")
-  aar::PluginInstance* (*create)(aar::PluginContext& ctx);
-  void (*destroy)(aar::PluginInstance* instance);
+  const char* name;  ///< the plugin's name ("boom"), that of its scenario section too
+  /// Loads the model from its section; throws aar::InputError on a bad section.
+  aar::PluginModel* (*load)(const aar::PluginSetup& setup);
 };
 }
 
 #define AAR_PLUGIN_ENTRY_SYMBOL "aar_plugin_v1"
 
-/// Defines the entry symbol in a plugin. `create_fn` is convertible to
-/// aar::PluginInstance* (*)(aar::PluginContext&) (a captureless lambda will do).
-#define AAR_REGISTER_PLUGIN(plugin_name, create_fn)                                          \
-  extern "C" __attribute__((visibility("default"))) const AarPluginEntryV1 aar_plugin_v1 = { \
-      kAarPluginAbiVersion, plugin_name, create_fn, [](aar::PluginInstance* p) { delete p; }};
+/// Defines the entry symbol in a plugin. `load_fn` is convertible to
+/// aar::PluginModel* (*)(const aar::PluginSetup&) (a captureless lambda will do).
+#define AAR_REGISTER_PLUGIN(plugin_name, load_fn)   \
+  extern "C" __attribute__((visibility("default"))) \
+  const AarPluginEntryV1 aar_plugin_v1 = {kAarPluginAbiVersion, plugin_name, load_fn};

@@ -42,9 +42,9 @@ class PluginLibrary {
   const std::filesystem::path& path() const { return path_; }
   const std::string& name() const { return name_; }
 
-  using InstancePtr = std::unique_ptr<PluginInstance, void (*)(PluginInstance*)>;
-  /// Creates an instance (the plugin reads ctx.section and registers its actions and columns).
-  InstancePtr create(PluginContext& ctx) const;
+  /// Loads the plugin's model from its section (throws aar::InputError on a bad one). Its
+  /// instances come from PluginModel::instantiate.
+  std::unique_ptr<PluginModel> load_model(const PluginSetup& setup) const;
 
  private:
   PluginLibrary(std::string name, std::filesystem::path path, const AarPluginEntryV1* entry)

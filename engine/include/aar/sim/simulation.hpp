@@ -56,13 +56,13 @@ class Simulation {
   EventLog& events() { return events_; }
   const EventLog& events() const { return events_; }
   const ScenarioSpec& spec() const { return spec_; }
-  /// The boom model in force ("none" without a boom section).
-  const std::string& boom_model() const { return boom_model_; }
+  /// The boom model in force, as the boom names it ("none" without a boom section).
+  std::string boom_model() const;
   /// The ownship's rigid body (the skeleton's lone body too).
   RigidBody& body() { return *body_; }
-  /// The boom's nominal contact point [m, TB from the tanker CG]: the boom plugin's, else the
-  /// docs/references.md's nominal contact.
-  Vec3 contact_point_TB() const;
+  /// The boom's nominal contact point [m, TB from the tanker CG], as the boom's model gives it;
+  /// nullopt without a boom section.
+  std::optional<Vec3> contact_point_TB() const;
 
   /// Reads the state columns (t_s, the ownship's and the tanker's poses and rates, the UARRSI's
   /// offset) now and keeps them for the next row only: the runner writes row 0 once the first
@@ -77,16 +77,14 @@ class Simulation {
   class Recorder;
   class EventFirer;
   class WorkloadObserver;
-  void build_ownship();
+  /// Loads the boom's model from its section (no World yet: it says which solver it needs) and
+  /// checks the scenario's parameter changes against what it declares.
+  void load_boom_model(const AircraftParams& aircraft);
+  void build_ownship(const AircraftParams& aircraft);
   void add_columns();
   TankerState tanker_now() const;
-  /// The boom plugin's context: the world, the ownship, the tanker, the boom section, and the
-  /// geometry the section must agree with (UARRSI, pivot) and the ownship's collision shape.
-  PluginContext plugin_context(const AircraftParams& aircraft, TimeSeries& outputs,
-                               EventLog& events);
 
   ScenarioSpec spec_;
-  std::string boom_model_ = "none";
   EventLog events_;
   TimeSeries series_;
   std::unique_ptr<World> world_;
@@ -102,10 +100,10 @@ class Simulation {
   std::unique_ptr<WorkloadObserver> workload_;
   std::unique_ptr<EventFirer> firer_;
   std::optional<PluginLibrary> boom_library_;
-  PluginLibrary::InstancePtr boom_{nullptr, [](PluginInstance*) {}};
-  PluginLibrary::InstancePtr probe_boom_{nullptr, [](PluginInstance*) {}};
+  std::unique_ptr<PluginModel> boom_model_;  ///< the boom section's model (null: no boom)
+  std::unique_ptr<PluginInstance> boom_;     ///< its instance in world_
   nlohmann::ordered_json trim_summary_;
-  Vec3 p_TB_contact_ = Vec3::Zero();
+  std::optional<Vec3> p_TB_contact_;  ///< the boom's nominal contact point (null: no boom)
   std::unique_ptr<MeshCompoundShape> ownship_shape_;  ///< the ownship's mesh hulls (or null)
   std::optional<std::string> ownship_mesh_file_;
   // What several output columns read, worked out once per output row (TimeSeries'

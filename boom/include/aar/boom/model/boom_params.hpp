@@ -5,6 +5,7 @@
 /// defaults are docs/references.md §6 (docs/boom-model.md lists each with its source).
 
 #include <array>
+#include <limits>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -105,24 +106,29 @@ struct BoomParams {
 };
 
 /// One of the nine tuning parameters: its field's name, its scenario key (the unit in the name;
-/// the key of PluginInstance::set_parameter too) and the field. SI units either way.
+/// the key of PluginInstance::set_parameter too), its unit, the range validation_error accepts,
+/// and the field. SI units either way.
 struct TuningParameter {
-  std::string_view name;      ///< "K_rtheta", as in BoomParams and aar_boom_params
-  std::string_view key;       ///< "K_rtheta_Nm_per_rad", as in the scenario's boom section
+  std::string_view name;  ///< "K_rtheta", as in BoomParams and aar_boom_params
+  std::string_view key;   ///< "K_rtheta_Nm_per_rad", as in the scenario's boom section
+  std::string_view unit;  ///< "N m/rad" ("1" for a pure number)
+  double min;             ///< the accepted range, closed (max: +infinity for no bound)
+  double max;
   double BoomParams::*field;  ///< &BoomParams::K_rtheta
 };
+inline constexpr double kNoUpperBound = std::numeric_limits<double>::infinity();
 /// The nine, in the paper's order (K_rtheta, B_rtheta, K_rpsi, B_rpsi, K_x, B_x, F_rmpinit,
 /// M_rmpinit, t_rmp).
 inline constexpr std::array<TuningParameter, 9> kTuningParameters = {{
-    {"K_rtheta", "K_rtheta_Nm_per_rad", &BoomParams::K_rtheta},
-    {"B_rtheta", "B_rtheta_Nms_per_rad", &BoomParams::B_rtheta},
-    {"K_rpsi", "K_rpsi_Nm_per_rad", &BoomParams::K_rpsi},
-    {"B_rpsi", "B_rpsi_Nms_per_rad", &BoomParams::B_rpsi},
-    {"K_x", "K_x_N_per_m", &BoomParams::K_x},
-    {"B_x", "B_x_Ns_per_m", &BoomParams::B_x},
-    {"F_rmpinit", "F_rmpinit", &BoomParams::F_rmpinit},
-    {"M_rmpinit", "M_rmpinit", &BoomParams::M_rmpinit},
-    {"t_rmp", "t_rmp_s", &BoomParams::t_rmp},
+    {"K_rtheta", "K_rtheta_Nm_per_rad", "N m/rad", 0.0, kNoUpperBound, &BoomParams::K_rtheta},
+    {"B_rtheta", "B_rtheta_Nms_per_rad", "N m s/rad", 0.0, kNoUpperBound, &BoomParams::B_rtheta},
+    {"K_rpsi", "K_rpsi_Nm_per_rad", "N m/rad", 0.0, kNoUpperBound, &BoomParams::K_rpsi},
+    {"B_rpsi", "B_rpsi_Nms_per_rad", "N m s/rad", 0.0, kNoUpperBound, &BoomParams::B_rpsi},
+    {"K_x", "K_x_N_per_m", "N/m", 0.0, kNoUpperBound, &BoomParams::K_x},
+    {"B_x", "B_x_Ns_per_m", "N s/m", 0.0, kNoUpperBound, &BoomParams::B_x},
+    {"F_rmpinit", "F_rmpinit", "1", 0.0, 1.0, &BoomParams::F_rmpinit},
+    {"M_rmpinit", "M_rmpinit", "1", 0.0, 1.0, &BoomParams::M_rmpinit},
+    {"t_rmp", "t_rmp_s", "s", 0.0, kNoUpperBound, &BoomParams::t_rmp},
 }};
 /// The tuning parameter with this scenario key, or null.
 const TuningParameter* tuning_parameter_by_key(std::string_view key) noexcept;
