@@ -290,6 +290,44 @@ TEST(Scenarios, BreakawayDisconnectsOnCommandAndBacksOff) {
   EXPECT_EQ(r.columns.at("F_OB_boom_x_N").back(), 0.0);
 }
 
+// The latch state machine runs at the start of every substep in both boom models, on the state at
+// that instant: a capture, a latch, a commanded disconnect, a strike and the rearm are logged at
+// the same time whichever model flies the scenario.
+TEST(Scenarios, BothBoomModelsLogTheLatchEventsAtTheSameInstant) {
+  TempDir tmp;
+  const auto latch_events = [](const std::string& events_csv) {
+    std::vector<std::string> out;
+    std::istringstream in(events_csv);
+    std::string line;
+    std::getline(in, line);  // header
+    while (std::getline(in, line)) {
+      const auto c1 = line.find(',');
+      const auto c2 = line.find(',', c1 + 1);
+      const auto c3 = line.find(',', c2 + 1);
+      const std::string event = line.substr(c1 + 1, c2 - c1 - 1);
+      if (event == "contact" || event == "latched" || event == "disconnect" || event == "free" ||
+          event == "boom_strike") {
+        out.push_back(line.substr(0, c3));  // time, event, cause
+      }
+    }
+    return out;
+  };
+  for (const char* scenario : {"breakaway.yaml", "approach_and_contact.yaml"}) {
+    std::vector<std::string> by_model[2];
+    const char* models[2] = {"analytical", "constraint"};
+    for (int m = 0; m < 2; ++m) {
+      const fs::path out = tmp / (std::string(models[m]) + "_" + scenario);
+      const auto r =
+          run_boomsim("run " + source_path(std::string("scenarios/") + scenario).string() +
+                      " --quiet --boom " + models[m] + " --out " + out.string());
+      ASSERT_EQ(r.exit_code, 0) << r.output;
+      by_model[m] = latch_events(read_file(out / "events.csv"));
+    }
+    EXPECT_GE(by_model[0].size(), 2u) << scenario;
+    EXPECT_EQ(by_model[0], by_model[1]) << scenario;
+  }
+}
+
 TEST(Scenarios, ParameterChangeEventTakesEffect) {
   // Latched at contact, K_x doubled at 2 s: the telescope's push-back K_x x (5 kN at x = 2.5 m)
   // doubles at once.

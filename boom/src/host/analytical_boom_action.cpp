@@ -1,10 +1,8 @@
 #include "aar/boom/host/analytical_boom_action.hpp"
 
-#include <cstdio>
 #include <limits>
 #include <string>
 
-#include "aar/core/units.hpp"
 #include "aar/output/binary_time_history.hpp"
 
 namespace aar::boom {
@@ -35,30 +33,20 @@ AnalyticalBoomAction::AnalyticalBoomAction(aar::RigidBody* ownship,
     : ownship_(ownship),
       tanker_(std::move(tanker)),
       model_(params_for(spec)),
-      events_(events),
-      disconnect_at_s_(spec.disconnect_at_s),
+      driver_(spec.disconnect_at_s, events),
       loads_model_(spec.model != BoomModel::kNone),
       apply_loads_(apply_loads) {
   if (spec.initial == InitialLatch::kLatched) {
     model_.start_latched(t_start_s);
-    if (events_ != nullptr)
-      events_->add(t_start_s, "latched", "initial", "scenario starts latched");
+    driver_.start_latched(t_start_s);
   }
   last_.phase = model_.latch().phase;
 }
 
 void AnalyticalBoomAction::apply(const aar::SubstepContext& ctx) {
-  bool command = command_pending_;
-  while (next_disconnect_ < disconnect_at_s_.size() &&
-         disconnect_at_s_[next_disconnect_] <= ctx.t_s + 1e-9 * ctx.dt_s) {
-    command = true;
-    ++next_disconnect_;
-  }
-  command_pending_ = false;
-  const bool strike = strike_pending_;
-  strike_pending_ = false;
+  const LatchDriver::Requests r = driver_.take(ctx.t_s, ctx.dt_s);
   model_.update_into(&last_, ctx.t_s, to_kinematics(tanker_()), to_kinematics(ownship_->state()),
-                     command, strike);
+                     r.disconnect_command, r.boom_strike);
   if (!loads_model_) {
     // model: none (the trainer before the boom model): no boom loads anywhere (the nozzle-load
     // limit is switched off in the constructor, so the state machine never sees them either).
@@ -66,20 +54,9 @@ void AnalyticalBoomAction::apply(const aar::SubstepContext& ctx) {
     last_.M_OB_applied_Nm.setZero();
     last_.loads.F_OB_N.setZero();
     last_.loads.M_OB_Nm.setZero();
+    last_.latch_inputs.nozzle_load_N = 0.0;
   }
-  if (last_.transition && events_ != nullptr) {
-    const auto& q = last_.loads.coordinates;
-    char details[256];
-    std::snprintf(details, sizeof details,
-                  "from %s; elevation %.3f deg azimuth %.3f deg length %.3f m distance %.3f m "
-                  "closure %.3f m/s speed %.3f m/s load %.1f N",
-                  std::string(phase_name(last_.transition->from)).c_str(),
-                  aar::units::rad_to_deg(q.elevation_rad), aar::units::rad_to_deg(q.azimuth_rad),
-                  q.length_m, last_.nozzle_distance_m, last_.closure_rate_mps,
-                  last_.relative_speed_mps, (last_.F_rmp * last_.loads.F_OB_N).norm());
-    events_->add(ctx.t_s, std::string(phase_name(last_.transition->to)),
-                 std::string(cause_name(last_.transition->cause)), details);
-  }
+  if (last_.transition) driver_.record(*last_.transition, last_.latch_inputs);
   if (last_.phase == LatchPhase::kLatched && loads_model_ && apply_loads_) {
     // Through the CG plus the model's moment: apply_force_OB(F, r) would add r x F itself and turn
     // moment_model: paper back into exact.

@@ -81,7 +81,8 @@ void AnalyticalBoom::update_into(BoomStep* out, double t_s, const TankerKinemati
                                  const OwnshipKinematics& o, bool disconnect_command,
                                  bool boom_strike) {
   compute(t_s, t, o, out);
-  LatchInputs in;
+  LatchInputs& in = out->latch_inputs;
+  in = LatchInputs{};
   in.t_s = t_s;
   in.nozzle_distance_m = out->nozzle_distance_m;
   in.closure_rate_mps = out->closure_rate_mps;

@@ -12,10 +12,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
 #include <limits>
-#include <map>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -32,6 +30,7 @@
 #include "aar/boom/host/analytical_boom_action.hpp"
 #include "aar/boom/host/boom_collision.hpp"
 #include "aar/boom/host/boom_yaml.hpp"
+#include "aar/boom/host/latch_driver.hpp"
 #include "aar/core/units.hpp"
 #include "aar/dynamics/bullet_conversions.hpp"
 #include "aar/dynamics/same_bits.hpp"
@@ -220,7 +219,7 @@ class BoomPlugin final : public aar::PluginInstance, public aar::StepObserver {
           &ctx.ownship, ctx.tanker_state, spec_, &ctx.events, world_.time_s(), loads_enabled_);
       world_.add_action(action_.get());
       action_->add_columns(ctx.outputs);
-      if (spec_.initial == aar::boom::InitialLatch::kLatched) latch_count_ = 1;
+      driver_ = &action_->driver();
     }
     build_collision(ctx);
     world_.add_observer(this);
@@ -229,16 +228,13 @@ class BoomPlugin final : public aar::PluginInstance, public aar::StepObserver {
     world_.remove_observer(this);
     if (collision_action_) world_.remove_action(collision_action_.get());
     if (action_) world_.remove_action(action_.get());
+    if (latch_action_) world_.remove_action(latch_action_.get());
     // ConstraintBoom unregisters itself and removes its bodies in its destructor.
   }
   bool command(std::string_view command, double t_s) override {
     (void)t_s;  // takes effect at the next substep, like a scheduled disconnect
     if (command != "disconnect") return false;
-    if (action_) {
-      action_->command_disconnect();
-    } else {
-      command_pending_ = true;
-    }
+    driver_->command_disconnect();
     return true;
   }
 
@@ -254,11 +250,7 @@ class BoomPlugin final : public aar::PluginInstance, public aar::StepObserver {
 
   void write_summary(nlohmann::ordered_json& summary) const override {
     summary["boom_loads_applied"] = loads_enabled_ && spec_.model != BoomModel::kNone;
-    summary["time_latched_s"] = time_latched_s_;
-    summary["latch_count"] = latch_count_;
-    nlohmann::ordered_json d = nlohmann::ordered_json::object();
-    for (const auto& [cause, n] : disconnects_) d[cause] = n;
-    summary["disconnects"] = d;
+    driver_->write_summary(summary);
     summary["boom_strike_detection"] = static_cast<bool>(collision_);
     summary["boom_strikes"] = collision_ ? collision_->strikes().size() : 0;
     if (collision_) {
@@ -286,16 +278,14 @@ class BoomPlugin final : public aar::PluginInstance, public aar::StepObserver {
     }
   }
 
-  // aar::StepObserver: statistics of the analytical/none models (the constraint model counts in
-  // its own substep callback).
+  // aar::StepObserver: the strikes and time latched of the analytical/none models (the
+  // constraint model's substep callback does the same).
   void after_substep(const aar::SubstepContext& ctx) override {
     if (!action_) return;
     // ctx.t_s is the end of the substep; the contacts are of its start state. The latch logic
     // sees a strike at the next substep.
-    if (collision_ && collision_->check(ctx.t_s - ctx.dt_s)) action_->report_boom_strike();
-    const aar::boom::BoomStep& s = action_->last();
-    if (s.transition) count_transition(*s.transition);
-    if (s.phase == LatchPhase::kLatched) time_latched_s_ += ctx.dt_s;
+    if (collision_ && collision_->check(ctx.t_s - ctx.dt_s)) driver_->report_boom_strike();
+    driver_->count_substep(action_->last().phase, ctx.dt_s);
   }
 
  private:
@@ -338,11 +328,6 @@ class BoomPlugin final : public aar::PluginInstance, public aar::StepObserver {
     world_.add_action(collision_action_.get());
   }
 
-  void count_transition(const aar::boom::LatchTransition& tr) {
-    if (tr.to == LatchPhase::kLatched) ++latch_count_;
-    if (tr.to == LatchPhase::kDisconnect) ++disconnects_[std::string(cause_name(tr.cause))];
-  }
-
   void build_constraint(aar::PluginContext& ctx) {
     const aar::boom::BoomGeometry& g = params_.geometry;
     const aar::boom::ConstraintBodySpec& b = spec_.constraint;
@@ -368,6 +353,12 @@ class BoomPlugin final : public aar::PluginInstance, public aar::StepObserver {
     cp.spring_damper.F_rmpinit = params_.F_rmpinit;
     cp.spring_damper.t_rmp_s = params_.t_rmp > 0.0 ? params_.t_rmp : 1.0;
     nominal_ = aar::boom::constraint_joint_state(g, aar::boom::free_coordinates(g));
+    constraint_driver_ = std::make_unique<aar::boom::LatchDriver>(spec_.disconnect_at_s, &events_);
+    driver_ = constraint_driver_.get();
+    // The latch logic runs at the start of each substep, before the boom's own action (registered
+    // by ConstraintBoom below) applies the law, as the analytical model's does.
+    latch_action_ = std::make_unique<ConstraintLatchAction>(this);
+    world_.add_action(latch_action_.get());
     const aar::TankerPath* path = ctx.tanker_path;
     // ConstraintBoom adds its own kinematic tanker body, moved along the same path (the runner's
     // KinematicTanker, if any, is a separate body; nothing couples the two).
@@ -393,8 +384,7 @@ class BoomPlugin final : public aar::PluginInstance, public aar::StepObserver {
       // Starts in steady contact: the ramp is already complete (as in the analytical model).
       latch_.t_entered_s = latch_.t_latched_s = t0 - params_.t_rmp;
       if (loads_enabled_) boom_->latch(t0);
-      latch_count_ = 1;
-      events_.add(t0, "latched", "initial", "scenario starts latched");
+      driver_->start_latched(t0);
     }
     rec_.phase = latch_.phase;
     add_constraint_columns(ctx.outputs);
@@ -402,13 +392,10 @@ class BoomPlugin final : public aar::PluginInstance, public aar::StepObserver {
 
   void on_constraint_substep(const aar::boom::ConstraintBoomSubstep& s) {
     const double dt = world_.fixed_dt_s();
-    // The world's own clock (substeps x dt), so that a latch time set here is bit for bit the next
-    // substep's start time: s.t_start_s + dt can round below it and give a negative time since
-    // latch, for which the ramp is 0.
-    const double t_end = world_.time_s();
     const bool latched = latch_.phase == LatchPhase::kLatched;
-    // 0. Boom strikes in the contacts of this substep (of its start state).
-    const bool strike = collision_ && collision_->check(s.t_start_s);
+    // 0. Boom strikes in the contacts of this substep (of its start state): the latch logic sees
+    //    them at the start of the next substep.
+    if (collision_ && collision_->check(s.t_start_s)) driver_->report_boom_strike();
     // 1. Record this substep: the driving loads (the joint) and the shadow on the same state
     //    (written in place: the columns read rec_ only after the substep).
     ConstraintRecord& r = rec_;
@@ -437,26 +424,23 @@ class BoomPlugin final : public aar::PluginInstance, public aar::StepObserver {
         exact_rms_.add(r.F_OB_boom_N, r.shadow.F_OB_exact_N);
         paper_rms_.add(r.F_OB_boom_N, r.shadow.F_OB_paper_N);
       }
-      time_latched_s_ += dt;
     } else {
       r.coordinates = coordinates_(params_.geometry, rot_, s.joint).q_a;
     }
+    driver_->count_substep(latch_.phase, dt);
     law_memo_.valid = false;  // a law result is for its own substep only
+  }
 
-    // 2. The latch state machine at the end of the substep (between substeps, where
-    //    ConstraintBoom::latch/disconnect may be called).
-    bool cmd = command_pending_;
-    command_pending_ = false;
-    while (next_disconnect_ < spec_.disconnect_at_s.size() &&
-           spec_.disconnect_at_s[next_disconnect_] <= t_end + 1e-9 * dt) {
-      cmd = true;
-      ++next_disconnect_;
-    }
+  /// The latch state machine at the start of a substep, on the state at that instant (that of
+  /// the end of the previous substep), before the boom's own action applies the law: where
+  /// ConstraintBoom::latch/disconnect may be called, and where the analytical model runs its own.
+  void latch_step(const aar::SubstepContext& ctx) {
+    const aar::boom::LatchDriver::Requests req = driver_->take(ctx.t_s, ctx.dt_s);
     const Vec3& p_uarrsi_OB = params_.geometry.p_OB_uarrsi_m;
     const Vec3 d = ownship_.p_W_point(p_uarrsi_OB) - boom_->p_W_nozzle();
     const Vec3 v = ownship_.v_W_point(p_uarrsi_OB) - boom_->v_W_nozzle();
     aar::boom::LatchInputs in;
-    in.t_s = t_end;
+    in.t_s = ctx.t_s;
     const aar::boom::CaptureKinematics c = aar::boom::capture_kinematics(d, v);
     in.nozzle_distance_m = c.distance_m;
     in.closure_rate_mps = c.closure_rate_mps;
@@ -468,34 +452,35 @@ class BoomPlugin final : public aar::PluginInstance, public aar::StepObserver {
     in.elevation_rad = q_env.elevation_rad;
     in.azimuth_rad = q_env.azimuth_rad;
     in.length_m = q_env.length_m;
-    in.nozzle_load_N = r.F_OB_boom_N.norm();
-    in.disconnect_command = cmd;
-    in.boom_strike = strike;
+    in.nozzle_load_N = rec_.F_OB_boom_N.norm();  // through the joint in the previous substep
+    in.disconnect_command = req.disconnect_command;
+    in.boom_strike = req.boom_strike;
     const LatchPhase from = latch_.phase;
     const auto tr = aar::boom::advance_latch(params_.latch, params_.envelope, &latch_, in);
     if (tr) {
-      count_transition(*tr);
-      if (tr->to == LatchPhase::kLatched && loads_enabled_) boom_->latch(t_end);
+      if (tr->to == LatchPhase::kLatched && loads_enabled_) boom_->latch(ctx.t_s);
       if (tr->to == LatchPhase::kDisconnect && from == LatchPhase::kLatched) {
         boom_->disconnect();
       }
       if (tr->to != LatchPhase::kLatched) boom_->set_command(nominal_);
-      char details[256];
-      std::snprintf(details, sizeof details,
-                    "from %s; elevation %.3f deg azimuth %.3f deg length %.3f m distance %.3f m "
-                    "closure %.3f m/s speed %.3f m/s load %.1f N",
-                    std::string(phase_name(tr->from)).c_str(),
-                    aar::units::rad_to_deg(in.elevation_rad),
-                    aar::units::rad_to_deg(in.azimuth_rad), in.length_m, in.nozzle_distance_m,
-                    in.closure_rate_mps, in.relative_speed_mps, in.nozzle_load_N);
-      events_.add(t_end, std::string(phase_name(tr->to)), std::string(cause_name(tr->cause)),
-                  details);
+      driver_->record(*tr, in);
     }
     if (latch_.phase == LatchPhase::kLatched && !boom_->latched()) {
       // forces.boom off: the boom follows the UARRSI under its hold controller instead.
       boom_->set_command(boom_->uarrsi_coordinates());
     }
   }
+
+  /// Runs latch_step at the start of every substep.
+  class ConstraintLatchAction final : public aar::Action {
+   public:
+    explicit ConstraintLatchAction(BoomPlugin* p) : p_(p) {}
+    void apply(const aar::SubstepContext& ctx) override { p_->latch_step(ctx); }
+    std::string_view name() const override { return "boom_latch"; }
+
+   private:
+    BoomPlugin* p_;
+  };
 
   void add_constraint_columns(aar::TimeSeries& ts) const {
     const ConstraintRecord* r = &rec_;
@@ -540,11 +525,9 @@ class BoomPlugin final : public aar::PluginInstance, public aar::StepObserver {
   aar::boom::CoordinatesMemo
       coordinates_;  ///< analytical_coordinates of the constraint boom's states
   LawMemo law_memo_;
-  bool command_pending_ = false;
-  std::size_t next_disconnect_ = 0;
-  double time_latched_s_ = 0.0;
-  int latch_count_ = 0;
-  std::map<std::string, int> disconnects_;
+  std::unique_ptr<aar::boom::LatchDriver> constraint_driver_;  ///< constraint (else action_'s)
+  aar::boom::LatchDriver* driver_ = nullptr;                   ///< the model's latch driver
+  std::unique_ptr<ConstraintLatchAction> latch_action_;        ///< constraint
   RmsRel exact_rms_, paper_rms_;
   double max_drift_m_ = 0.0;
 };

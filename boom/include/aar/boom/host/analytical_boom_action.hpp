@@ -1,14 +1,16 @@
 #pragma once
 /// @file analytical_boom_action.hpp
 /// The analytical boom in the engine: an aar::Action on the ownship RigidBody. At the start of
-/// every internal substep it advances the latch state machine (logging every transition to the
-/// EventLog) and, when latched, applies F_rmp F_OB through the CG and M_rmp M_OB about it, so that
-/// the moment the ownship gets is exactly the model's (paper or exact), not r x F by default.
+/// every internal substep it advances the latch state machine through its LatchDriver (which logs
+/// every transition to the EventLog) and, when latched, applies F_rmp F_OB through the CG and M_rmp
+/// M_OB about it, so that the moment the ownship gets is exactly the model's (paper or exact), not
+/// r x F by default.
 
 #include <functional>
 #include <vector>
 
 #include "aar/boom/host/boom_yaml.hpp"
+#include "aar/boom/host/latch_driver.hpp"
 #include "aar/boom/model/analytical_boom.hpp"
 #include "aar/dynamics/action.hpp"
 #include "aar/dynamics/rigid_body.hpp"
@@ -31,10 +33,9 @@ class AnalyticalBoomAction final : public aar::Action {
   void apply(const aar::SubstepContext& ctx) override;
   std::string_view name() const override { return "boom"; }
 
-  /// Requests a disconnect at the next substep (a command from the scenario or a pilot).
-  void command_disconnect() { command_pending_ = true; }
-  /// A boom strike was found after the last substep: the latch logic sees it at the next one.
-  void report_boom_strike() { strike_pending_ = true; }
+  /// The latch driver: commands, strikes, the events and the latch statistics.
+  LatchDriver& driver() { return driver_; }
+  const LatchDriver& driver() const { return driver_; }
   /// The last evaluation (coordinates, every load stage, ramp, phase).
   const BoomStep& last() const { return last_; }
   const AnalyticalBoom& model() const { return model_; }
@@ -55,11 +56,7 @@ class AnalyticalBoomAction final : public aar::Action {
   aar::RigidBody* ownship_;
   std::function<aar::TankerState()> tanker_;
   AnalyticalBoom model_;
-  aar::EventLog* events_;
-  std::vector<double> disconnect_at_s_;
-  std::size_t next_disconnect_ = 0;
-  bool command_pending_ = false;
-  bool strike_pending_ = false;
+  LatchDriver driver_;
   bool loads_model_ = true;  ///< false for BoomModel::kNone
   bool apply_loads_ = true;
   BoomStep last_;

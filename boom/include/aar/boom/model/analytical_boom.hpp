@@ -23,6 +23,7 @@ struct BoomStep {
   double relative_speed_mps = 0.0;      ///< |UARRSI velocity relative to the free nozzle| [m/s]
   LatchPhase phase = LatchPhase::kFree;
   std::optional<LatchTransition> transition;
+  LatchInputs latch_inputs;  ///< what the state machine saw (update() only)
 };
 
 class AnalyticalBoom {
