@@ -15,7 +15,7 @@ struct Case {
   TankerKinematics t;
   OwnshipKinematics o;
   Case() {
-    p.K_rtheta = 1e5;
+    p.tuning.K_rtheta_Nm_per_rad = 1e5;
     t.v_W_mps = Vec3(208, 0, 0);
     t.w_TB_radps = Vec3(0, 0, 0.02);
     const Vec3 p_TB =

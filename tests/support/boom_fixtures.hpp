@@ -29,7 +29,8 @@ inline OwnshipKinematics ownship_with_uarrsi_at(const BoomGeometry& g, const Vec
 /// Parameters with all six spring/damper constants zero (set the one under test).
 inline BoomParams no_springs_or_dampers() {
   BoomParams p;
-  p.K_rtheta = p.B_rtheta = p.K_rpsi = p.B_rpsi = p.K_x = p.B_x = 0.0;
+  p.tuning.K_rtheta_Nm_per_rad = p.tuning.B_rtheta_Nms_per_rad = p.tuning.K_rpsi_Nm_per_rad =
+      p.tuning.B_rpsi_Nms_per_rad = p.tuning.K_x_N_per_m = p.tuning.B_x_Ns_per_m = 0.0;
   return p;
 }
 

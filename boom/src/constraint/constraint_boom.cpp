@@ -12,22 +12,18 @@
 #include <string>
 
 #include "aar/boom/constraint/boom_joints.hpp"
+#include "aar/boom/model/boom_loads.hpp"
 #include "aar/dynamics/bullet_conversions.hpp"
 
 namespace aar::boom {
 
-double ramp_factor(const SpringDamperParams& p, double t_s, double t_latch_s) noexcept {
-  const double f = std::clamp((t_s - t_latch_s) / p.t_rmp_s, 0.0, 1.0);
-  return p.F_rmpinit + (1.0 - p.F_rmpinit) * f;
-}
-
-JointLoads linear_spring_damper(const SpringDamperParams& p, const JointState& s,
-                                double ramp) noexcept {
+JointLoads linear_spring_damper(const BoomTuning& p, const JointState& s, double ramp) noexcept {
+  const GeneralisedForces f = spring_damper_law(p, s.theta_rad, s.theta_dot_radps, s.psi_rad,
+                                                s.psi_dot_radps, s.x_m, s.x_dot_mps);
   JointLoads l;
-  l.tau_theta_Nm =
-      ramp * (-p.K_rtheta_Nmprad * s.theta_rad - p.B_rtheta_Nmsprad * s.theta_dot_radps);
-  l.tau_psi_Nm = ramp * (-p.K_rpsi_Nmprad * s.psi_rad - p.B_rpsi_Nmsprad * s.psi_dot_radps);
-  l.F_x_N = ramp * (-p.K_x_Npm * s.x_m - p.B_x_Nspm * s.x_dot_mps);
+  l.tau_theta_Nm = ramp * f.tau_theta_Nm;
+  l.tau_psi_Nm = ramp * f.tau_psi_Nm;
+  l.F_x_N = ramp * f.F_x_N;
   return l;
 }
 
@@ -103,20 +99,15 @@ ConstraintBoom::ConstraintBoom(World& world, const ConstraintBoomParams& params,
           "full length must exceed half the telescope length");
   require(params_.hold.omega_n_radps > 0 && params_.hold.zeta > 0,
           "hold controller omega_n and zeta must be > 0");
-  const SpringDamperParams& sd = params_.spring_damper;
-  require(sd.K_rtheta_Nmprad >= 0 && sd.B_rtheta_Nmsprad >= 0 && sd.K_rpsi_Nmprad >= 0 &&
-              sd.B_rpsi_Nmsprad >= 0 && sd.K_x_Npm >= 0 && sd.B_x_Nspm >= 0,
-          "spring and damper coefficients must be >= 0");
-  require(sd.F_rmpinit >= 0 && sd.F_rmpinit <= 1,
-          "F_rmpinit must be in [0, 1], found " + std::to_string(sd.F_rmpinit));
-  require(sd.t_rmp_s > 0, "t_rmp must be > 0, found " + std::to_string(sd.t_rmp_s));
+  const std::optional<ParamsProblem> tuning = tuning_problem(params_.tuning);
+  require(!tuning, tuning ? tuning->message() : "");
   require(params_.uarrsi_erp > 0 && params_.uarrsi_erp <= 1, "uarrsi_erp must be in (0, 1]");
   require(world_.params().solver != SolverKind::kMultiBody,
           "needs a btDiscreteDynamicsWorld with rigid-body constraints (kMlcpDantzig), not "
           "kMultiBody");
   require(static_cast<bool>(tanker_path_), "a tanker path is required");
-  law_ = [p = params_.spring_damper](const JointState& s, double t, double t_latch) {
-    return linear_spring_damper(p, s, ramp_factor(p, t, t_latch));
+  law_ = [p = params_.tuning](const JointState& s, double t, double t_latch) {
+    return linear_spring_damper(p, s, ramp(p.F_rmpinit, p.t_rmp_s, t - t_latch));
   };
 
   shape_ = std::make_unique<btSphereShape>(0.1);
@@ -472,9 +463,9 @@ double ConstraintBoom::boom_kinetic_energy_J() const {
 }
 
 double ConstraintBoom::spring_energy_J(const JointState& s) const {
-  const SpringDamperParams& p = params_.spring_damper;
-  return 0.5 * (p.K_rtheta_Nmprad * s.theta_rad * s.theta_rad +
-                p.K_rpsi_Nmprad * s.psi_rad * s.psi_rad + p.K_x_Npm * s.x_m * s.x_m);
+  const BoomTuning& p = params_.tuning;
+  return 0.5 * (p.K_rtheta_Nm_per_rad * s.theta_rad * s.theta_rad +
+                p.K_rpsi_Nm_per_rad * s.psi_rad * s.psi_rad + p.K_x_N_per_m * s.x_m * s.x_m);
 }
 
 }  // namespace aar::boom

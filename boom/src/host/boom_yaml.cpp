@@ -58,15 +58,19 @@ BoomSpec read_boom_section(const YamlMap& s, const HostGeometry& host) {
   spec.initial = s.choice_or("initial_state", {"free", "latched"}, "free") == "latched"
                      ? InitialLatch::kLatched
                      : InitialLatch::kFree;
-  p.K_rtheta = s.number_or("K_rtheta_Nm_per_rad", p.K_rtheta, kNonNeg);
-  p.B_rtheta = s.number_or("B_rtheta_Nms_per_rad", p.B_rtheta, kNonNeg);
-  p.K_rpsi = s.number_or("K_rpsi_Nm_per_rad", p.K_rpsi, kNonNeg);
-  p.B_rpsi = s.number_or("B_rpsi_Nms_per_rad", p.B_rpsi, kNonNeg);
-  p.K_x = s.number_or("K_x_N_per_m", p.K_x, kNonNeg);
-  p.B_x = s.number_or("B_x_Ns_per_m", p.B_x, kNonNeg);
-  p.F_rmpinit = s.number_or("F_rmpinit", p.F_rmpinit, Range::closed(0, 1));
-  p.M_rmpinit = s.number_or("M_rmpinit", p.M_rmpinit, Range::closed(0, 1));
-  p.t_rmp = s.number_or("t_rmp_s", p.t_rmp, kNonNeg);
+  p.tuning.K_rtheta_Nm_per_rad =
+      s.number_or("K_rtheta_Nm_per_rad", p.tuning.K_rtheta_Nm_per_rad, kNonNeg);
+  p.tuning.B_rtheta_Nms_per_rad =
+      s.number_or("B_rtheta_Nms_per_rad", p.tuning.B_rtheta_Nms_per_rad, kNonNeg);
+  p.tuning.K_rpsi_Nm_per_rad =
+      s.number_or("K_rpsi_Nm_per_rad", p.tuning.K_rpsi_Nm_per_rad, kNonNeg);
+  p.tuning.B_rpsi_Nms_per_rad =
+      s.number_or("B_rpsi_Nms_per_rad", p.tuning.B_rpsi_Nms_per_rad, kNonNeg);
+  p.tuning.K_x_N_per_m = s.number_or("K_x_N_per_m", p.tuning.K_x_N_per_m, kNonNeg);
+  p.tuning.B_x_Ns_per_m = s.number_or("B_x_Ns_per_m", p.tuning.B_x_Ns_per_m, kNonNeg);
+  p.tuning.F_rmpinit = s.number_or("F_rmpinit", p.tuning.F_rmpinit, Range::closed(0, 1));
+  p.tuning.M_rmpinit = s.number_or("M_rmpinit", p.tuning.M_rmpinit, Range::closed(0, 1));
+  p.tuning.t_rmp_s = s.number_or("t_rmp_s", p.tuning.t_rmp_s, kNonNeg);
 
   BoomGeometry& geo = p.geometry;
   // The mesh and the host win; a key that repeats one must agree with it.

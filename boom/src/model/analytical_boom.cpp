@@ -22,8 +22,8 @@ void AnalyticalBoom::set_params(const BoomParams& p) {
 void AnalyticalBoom::start_latched(double t_s) {
   // A scenario that starts latched starts in steady contact: the ramp is already complete at t_s.
   latch_.phase = LatchPhase::kLatched;
-  latch_.t_entered_s = t_s - p_.t_rmp;
-  latch_.t_latched_s = t_s - p_.t_rmp;
+  latch_.t_entered_s = t_s - p_.tuning.t_rmp_s;
+  latch_.t_latched_s = t_s - p_.tuning.t_rmp_s;
 }
 
 void AnalyticalBoom::compute(double t_s, const TankerKinematics& t, const OwnshipKinematics& o,
@@ -42,8 +42,8 @@ void AnalyticalBoom::compute(double t_s, const TankerKinematics& t, const Ownshi
   s.relative_speed_mps = c.relative_speed_mps;
   if (latch_.phase == LatchPhase::kLatched) {
     const double since = t_s - latch_.t_latched_s;
-    s.F_rmp = ramp(p_.F_rmpinit, p_.t_rmp, since);
-    s.M_rmp = ramp(p_.M_rmpinit, p_.t_rmp, since);
+    s.F_rmp = ramp(p_.tuning.F_rmpinit, p_.tuning.t_rmp_s, since);
+    s.M_rmp = ramp(p_.tuning.M_rmpinit, p_.tuning.t_rmp_s, since);
     s.F_OB_applied_N = s.F_rmp * s.loads.F_OB_N;
     s.M_OB_applied_Nm = s.M_rmp * s.loads.M_OB_Nm;
     s.coordinates = s.loads.coordinates;

@@ -33,15 +33,15 @@ Mat3 m3(const double* a) {
 
 aar::boom::BoomParams from_c(const aar_boom_params& c) {
   aar::boom::BoomParams p;
-  p.K_rtheta = c.K_rtheta;
-  p.B_rtheta = c.B_rtheta;
-  p.K_rpsi = c.K_rpsi;
-  p.B_rpsi = c.B_rpsi;
-  p.K_x = c.K_x;
-  p.B_x = c.B_x;
-  p.F_rmpinit = c.F_rmpinit;
-  p.M_rmpinit = c.M_rmpinit;
-  p.t_rmp = c.t_rmp;
+  p.tuning.K_rtheta_Nm_per_rad = c.K_rtheta;
+  p.tuning.B_rtheta_Nms_per_rad = c.B_rtheta;
+  p.tuning.K_rpsi_Nm_per_rad = c.K_rpsi;
+  p.tuning.B_rpsi_Nms_per_rad = c.B_rpsi;
+  p.tuning.K_x_N_per_m = c.K_x;
+  p.tuning.B_x_Ns_per_m = c.B_x;
+  p.tuning.F_rmpinit = c.F_rmpinit;
+  p.tuning.M_rmpinit = c.M_rmpinit;
+  p.tuning.t_rmp_s = c.t_rmp;
   auto& g = p.geometry;
   g.p_TB_pivot_m = v3(c.p_TB_pivot_m);
   g.nominal_elevation_rad = c.nominal_elevation_rad;
@@ -78,15 +78,15 @@ aar::boom::BoomParams from_c(const aar_boom_params& c) {
 aar_boom_params to_c(const aar::boom::BoomParams& p) {
   aar_boom_params c;
   std::memset(&c, 0, sizeof c);
-  c.K_rtheta = p.K_rtheta;
-  c.B_rtheta = p.B_rtheta;
-  c.K_rpsi = p.K_rpsi;
-  c.B_rpsi = p.B_rpsi;
-  c.K_x = p.K_x;
-  c.B_x = p.B_x;
-  c.F_rmpinit = p.F_rmpinit;
-  c.M_rmpinit = p.M_rmpinit;
-  c.t_rmp = p.t_rmp;
+  c.K_rtheta = p.tuning.K_rtheta_Nm_per_rad;
+  c.B_rtheta = p.tuning.B_rtheta_Nms_per_rad;
+  c.K_rpsi = p.tuning.K_rpsi_Nm_per_rad;
+  c.B_rpsi = p.tuning.B_rpsi_Nms_per_rad;
+  c.K_x = p.tuning.K_x_N_per_m;
+  c.B_x = p.tuning.B_x_Ns_per_m;
+  c.F_rmpinit = p.tuning.F_rmpinit;
+  c.M_rmpinit = p.tuning.M_rmpinit;
+  c.t_rmp = p.tuning.t_rmp_s;
   const auto& g = p.geometry;
   put(g.p_TB_pivot_m, c.p_TB_pivot_m);
   c.nominal_elevation_rad = g.nominal_elevation_rad;
@@ -291,7 +291,7 @@ aar_boom_status aar_boom_get_param(const aar_boom* b, const char* name, double* 
   if (b == nullptr || name == nullptr || value == nullptr) return AAR_BOOM_ERROR_NULL_ARGUMENT;
   const aar::boom::TuningParameter* t = aar::boom::tuning_parameter_by_name_or_key(name);
   if (t == nullptr) return AAR_BOOM_ERROR_UNKNOWN_NAME;
-  *value = b->model.params().*(t->field);
+  *value = b->model.params().tuning.*(t->field);
   return AAR_BOOM_OK;
 }
 
@@ -310,7 +310,7 @@ aar_boom_status aar_boom_set_param(aar_boom* b, const char* name, double value, 
     return AAR_BOOM_ERROR_UNKNOWN_NAME;
   }
   aar::boom::BoomParams p = b->model.params();
-  p.*(t->field) = value;
+  p.tuning.*(t->field) = value;
   const std::string err = aar::boom::validation_error(p);
   if (!err.empty()) {
     say(msg, msg_size, "aar_boom_set_param: " + err);

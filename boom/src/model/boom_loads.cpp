@@ -5,10 +5,18 @@
 
 namespace aar::boom {
 
-GeneralisedForces generalised_forces(const BoomParams& p, const BoomCoordinates& q) noexcept {
+GeneralisedForces spring_damper_law(const BoomTuning& t, double theta_rad, double theta_dot_radps,
+                                    double psi_rad, double psi_dot_radps, double x_m,
+                                    double x_dot_mps) noexcept {
   // Paper section 3.3, the three spring-dampers.
-  return {-p.K_rtheta * q.theta_rad - p.B_rtheta * q.theta_dot_radps,
-          -p.K_rpsi * q.psi_rad - p.B_rpsi * q.psi_dot_radps, -p.K_x * q.x_m - p.B_x * q.x_dot_mps};
+  return {-t.K_rtheta_Nm_per_rad * theta_rad - t.B_rtheta_Nms_per_rad * theta_dot_radps,
+          -t.K_rpsi_Nm_per_rad * psi_rad - t.B_rpsi_Nms_per_rad * psi_dot_radps,
+          -t.K_x_N_per_m * x_m - t.B_x_Ns_per_m * x_dot_mps};
+}
+
+GeneralisedForces generalised_forces(const BoomParams& p, const BoomCoordinates& q) noexcept {
+  return spring_damper_law(p.tuning, q.theta_rad, q.theta_dot_radps, q.psi_rad, q.psi_dot_radps,
+                           q.x_m, q.x_dot_mps);
 }
 
 double lever_length(const BoomParams& p, const BoomCoordinates& q) noexcept {

@@ -43,22 +43,21 @@ std::string validation_error(const BoomParams& p) {
   return problem ? problem->message() : "";
 }
 
+std::optional<ParamsProblem> tuning_problem(const BoomTuning& t) {
+  for (const TuningParameter& k : kTuningParameters) {
+    const double v = t.*(k.field);
+    if (!(std::isfinite(v) && v >= k.min && v <= k.max)) {
+      const std::string name(k.name);
+      return bad(name.c_str(), v,
+                 k.max == kNoUpperBound ? "a finite number >= " + num(k.min)
+                                        : "a number in [" + num(k.min) + ", " + num(k.max) + "]");
+    }
+  }
+  return std::nullopt;
+}
+
 std::optional<ParamsProblem> first_problem(const BoomParams& p) {
-  const struct {
-    const char* name;
-    double v;
-  } nonneg[] = {{"K_rtheta", p.K_rtheta}, {"B_rtheta", p.B_rtheta}, {"K_rpsi", p.K_rpsi},
-                {"B_rpsi", p.B_rpsi},     {"K_x", p.K_x},           {"B_x", p.B_x},
-                {"t_rmp", p.t_rmp}};
-  for (const auto& f : nonneg) {
-    if (!finite_nonneg(f.v)) return bad(f.name, f.v, "a finite number >= 0");
-  }
-  if (!(p.F_rmpinit >= 0.0 && p.F_rmpinit <= 1.0)) {
-    return bad("F_rmpinit", p.F_rmpinit, "a number in [0, 1]");
-  }
-  if (!(p.M_rmpinit >= 0.0 && p.M_rmpinit <= 1.0)) {
-    return bad("M_rmpinit", p.M_rmpinit, "a number in [0, 1]");
-  }
+  if (auto problem = tuning_problem(p.tuning)) return problem;
   const BoomGeometry& g = p.geometry;
   if (!g.p_TB_pivot_m.allFinite()) {
     return ParamsProblem{"geometry.p_TB_pivot_m", "a number that is not finite", "finite numbers"};

@@ -49,7 +49,7 @@ bool set_tuning(BoomParams* p, const std::string& key, double value) {
   const aar::boom::TuningParameter* t = aar::boom::tuning_parameter_by_key(key);
   if (t == nullptr) return false;
   BoomParams q = *p;
-  q.*(t->field) = value;
+  q.tuning.*(t->field) = value;
   const std::string err = aar::boom::validation_error(q);
   if (!err.empty()) {
     throw std::invalid_argument("boom set_parameter " + key + ": " + err);
@@ -342,16 +342,9 @@ class BoomPlugin final : public aar::PluginInstance, public aar::StepObserver {
     cp.hold.zeta = b.hold_zeta;
     cp.uarrsi_erp = b.uarrsi_erp;
     cp.x_nominal_m = g.nominal_x_m;
-    // The constraint boom's own linear law is replaced below; its SpringDamperParams are kept in
-    // step for spring_energy_J() only.
-    cp.spring_damper.K_rtheta_Nmprad = params_.K_rtheta;
-    cp.spring_damper.B_rtheta_Nmsprad = params_.B_rtheta;
-    cp.spring_damper.K_rpsi_Nmprad = params_.K_rpsi;
-    cp.spring_damper.B_rpsi_Nmsprad = params_.B_rpsi;
-    cp.spring_damper.K_x_Npm = params_.K_x;
-    cp.spring_damper.B_x_Nspm = params_.B_x;
-    cp.spring_damper.F_rmpinit = params_.F_rmpinit;
-    cp.spring_damper.t_rmp_s = params_.t_rmp > 0.0 ? params_.t_rmp : 1.0;
+    // The law installed below is the analytical one; the joint's own linear law shares its
+    // tuning (spring_energy_J uses it).
+    cp.tuning = params_.tuning;
     nominal_ = aar::boom::constraint_joint_state(g, aar::boom::free_coordinates(g));
     constraint_driver_ = std::make_unique<aar::boom::LatchDriver>(spec_.disconnect_at_s, &events_);
     driver_ = constraint_driver_.get();
@@ -370,7 +363,7 @@ class BoomPlugin final : public aar::PluginInstance, public aar::StepObserver {
       // The state machine's latch time (a scenario that starts latched has its ramp complete).
       const double since = std::max(0.0, t - latch_.t_latched_s);  // called only when latched
       law_memo_.s = s;
-      law_memo_.F_rmp = aar::boom::ramp(params_.F_rmpinit, params_.t_rmp, since);
+      law_memo_.F_rmp = aar::boom::ramp(params_.tuning.F_rmpinit, params_.tuning.t_rmp_s, since);
       law_memo_.valid = true;
       const aar::boom::AnalyticalPose& pose = coordinates_(params_.geometry, rot_, s);
       return aar::boom::analytical_joint_loads(params_, rot_, pose.q_a, pose.J_TB, law_memo_.F_rmp,
@@ -382,7 +375,7 @@ class BoomPlugin final : public aar::PluginInstance, public aar::StepObserver {
       const double t0 = world_.time_s();
       latch_.phase = LatchPhase::kLatched;
       // Starts in steady contact: the ramp is already complete (as in the analytical model).
-      latch_.t_entered_s = latch_.t_latched_s = t0 - params_.t_rmp;
+      latch_.t_entered_s = latch_.t_latched_s = t0 - params_.tuning.t_rmp_s;
       if (loads_enabled_) boom_->latch(t0);
       driver_->start_latched(t0);
     }
@@ -403,8 +396,8 @@ class BoomPlugin final : public aar::PluginInstance, public aar::StepObserver {
     r.phase = latch_.phase;
     if (latched) {
       const double since = std::max(0.0, s.t_start_s - latch_.t_latched_s);
-      r.F_rmp = aar::boom::ramp(params_.F_rmpinit, params_.t_rmp, since);
-      r.M_rmp = aar::boom::ramp(params_.M_rmpinit, params_.t_rmp, since);
+      r.F_rmp = aar::boom::ramp(params_.tuning.F_rmpinit, params_.tuning.t_rmp_s, since);
+      r.M_rmp = aar::boom::ramp(params_.tuning.M_rmpinit, params_.tuning.t_rmp_s, since);
       // Loads disabled: no joint, the hold controller follows the UARRSI; the shadow is evaluated
       // on the UARRSI's coordinates (what the latched boom would have).
       const aar::boom::JointState q = s.latched ? s.joint : boom_->uarrsi_coordinates();

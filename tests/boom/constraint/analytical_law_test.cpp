@@ -92,8 +92,8 @@ TEST(AnalyticalLaw, RatesAreTheTimeDerivativesOfTheMappedCoordinatesAtAnyAzimuth
 
 TEST(AnalyticalLaw, JointLoadsAreThePapersSpringDampersAtZeroAzimuth) {
   BoomParams p;
-  p.K_rtheta = 3e5;
-  p.K_rpsi = 2e5;
+  p.tuning.K_rtheta_Nm_per_rad = 3e5;
+  p.tuning.K_rpsi_Nm_per_rad = 2e5;
   const JointState s = pose();
   const double ramp = 0.6;
   const JointLoads l = analytical_joint_loads(p, s, ramp);
@@ -106,8 +106,8 @@ TEST(AnalyticalLaw, JointLoadsAreThePapersSpringDampersAtZeroAzimuth) {
 
 TEST(AnalyticalLaw, MasslessBoomPassesTheAnalyticalExactForceAtAnyAzimuth) {
   BoomParams p;
-  p.K_rtheta = 3e5;
-  p.K_rpsi = 2e5;
+  p.tuning.K_rtheta_Nm_per_rad = 3e5;
+  p.tuning.K_rpsi_Nm_per_rad = 2e5;
   p.geometry.nominal_azimuth_rad = -9.0 * kDeg;
   const JointState s = pose();
   const JointLoads l = analytical_joint_loads(p, s, 1.0);
@@ -127,7 +127,7 @@ TEST(AnalyticalLaw, PaperFormDiffersFromTheExactByCosPsiInThePitchForce) {
   // Paper: F_TRz = tau_theta / d_b; exact: tau_theta / (d_b cos psi); the other components agree.
   // So |F_exact - F_paper| = |tau_theta| / L (1 / cos psi - 1), in any axes.
   BoomParams p;
-  p.K_rtheta = 3e5;
+  p.tuning.K_rtheta_Nm_per_rad = 3e5;
   const JointState s = pose();
   const ShadowLoads sh = shadow_loads(p, s, Mat3::Identity(), dcm_2(0.05), 1.0, 1.0);
   const double L = 17.0 - s.x_m;
@@ -144,9 +144,9 @@ TEST(AnalyticalLaw, PaperFormDiffersFromTheExactByCosPsiInThePitchForce) {
 // rotations matter.
 TEST(AnalyticalLaw, RotationOverloadsGiveBitForBitTheSameNumbers) {
   BoomParams p;
-  p.K_rtheta = 3e5;
-  p.K_rpsi = 2e5;
-  p.K_x = 4e4;
+  p.tuning.K_rtheta_Nm_per_rad = 3e5;
+  p.tuning.K_rpsi_Nm_per_rad = 2e5;
+  p.tuning.K_x_N_per_m = 4e4;
   p.geometry.nominal_azimuth_rad = -9.0 * kDeg;
   p.geometry.theta_B_rad = -27.0 * kDeg;
   p.options.moment_model = MomentModel::kPaper;

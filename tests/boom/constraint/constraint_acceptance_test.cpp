@@ -75,27 +75,27 @@ TEST(ConstraintAcceptance, StableForEachParameterAtATenthAndTenTimesItsDefault) 
   // clamped to its range [0, 1].
   struct Knob {
     const char* name;
-    double SpringDamperParams::*field;
+    double BoomTuning::*field;
     double base;
     double max;
   };
-  const SpringDamperParams d;
+  const BoomTuning d;
   const Knob knobs[] = {
-      {"K_rtheta", &SpringDamperParams::K_rtheta_Nmprad, 1e6, 1e300},
-      {"B_rtheta", &SpringDamperParams::B_rtheta_Nmsprad, d.B_rtheta_Nmsprad, 1e300},
-      {"K_rpsi", &SpringDamperParams::K_rpsi_Nmprad, 1e6, 1e300},
-      {"B_rpsi", &SpringDamperParams::B_rpsi_Nmsprad, d.B_rpsi_Nmsprad, 1e300},
-      {"K_x", &SpringDamperParams::K_x_Npm, d.K_x_Npm, 1e300},
-      {"B_x", &SpringDamperParams::B_x_Nspm, d.B_x_Nspm, 1e300},
-      {"F_rmpinit", &SpringDamperParams::F_rmpinit, d.F_rmpinit, 1.0},
-      {"t_rmp", &SpringDamperParams::t_rmp_s, d.t_rmp_s, 1e300},
+      {"K_rtheta", &BoomTuning::K_rtheta_Nm_per_rad, 1e6, 1e300},
+      {"B_rtheta", &BoomTuning::B_rtheta_Nms_per_rad, d.B_rtheta_Nms_per_rad, 1e300},
+      {"K_rpsi", &BoomTuning::K_rpsi_Nm_per_rad, 1e6, 1e300},
+      {"B_rpsi", &BoomTuning::B_rpsi_Nms_per_rad, d.B_rpsi_Nms_per_rad, 1e300},
+      {"K_x", &BoomTuning::K_x_N_per_m, d.K_x_N_per_m, 1e300},
+      {"B_x", &BoomTuning::B_x_Ns_per_m, d.B_x_Ns_per_m, 1e300},
+      {"F_rmpinit", &BoomTuning::F_rmpinit, d.F_rmpinit, 1.0},
+      {"t_rmp", &BoomTuning::t_rmp_s, d.t_rmp_s, 1e300},
   };
   for (double rate : {60.0, 240.0, 1000.0}) {
     for (const Knob& k : knobs) {
       for (double factor : {0.1, 10.0}) {
         RigParams p = excited(rate, 800.0);
         p.latch_t_s = 0.0;
-        p.spring_damper.*k.field = std::min(k.base * factor, k.max);
+        p.tuning.*k.field = std::min(k.base * factor, k.max);
         expect_stable(p, std::string(k.name) + " x" + std::to_string(factor) + " at " +
                              std::to_string(rate) + " Hz");
         if (rate == 240.0) {
@@ -158,11 +158,10 @@ RigParams free_oscillation(bool dampers) {
   RigParams p;
   p.gravity_mps2 = 0.0;
   p.hold_wrench = false;
-  p.spring_damper.K_rtheta_Nmprad = 1e6;
-  p.spring_damper.K_rpsi_Nmprad = 1e6;
+  p.tuning.K_rtheta_Nm_per_rad = 1e6;
+  p.tuning.K_rpsi_Nm_per_rad = 1e6;
   if (!dampers) {
-    p.spring_damper.B_rtheta_Nmsprad = p.spring_damper.B_rpsi_Nmsprad = p.spring_damper.B_x_Nspm =
-        0.0;
+    p.tuning.B_rtheta_Nms_per_rad = p.tuning.B_rpsi_Nms_per_rad = p.tuning.B_x_Ns_per_m = 0.0;
   }
   p.dv_W_ownship_mps = Vec3(0.2, 0.15, -0.1);
   p.dw_OB_ownship_radps = Vec3(0.002, -0.001, 0.001);
@@ -184,12 +183,12 @@ TEST(ConstraintAcceptance, EnergyIsConservedWithoutDampers) {
 
 TEST(ConstraintAcceptance, EnergyLostEqualsTheDamperWork) {
   ConstraintRig rig(free_oscillation(true));
-  const SpringDamperParams& sd = rig.boom().params().spring_damper;
+  const BoomTuning& sd = rig.boom().params().tuning;
   const double h = rig.world().fixed_dt_s();
   auto damper_power = [&](const JointState& s) {
-    return sd.B_rtheta_Nmsprad * s.theta_dot_radps * s.theta_dot_radps +
-           sd.B_rpsi_Nmsprad * s.psi_dot_radps * s.psi_dot_radps +
-           sd.B_x_Nspm * s.x_dot_mps * s.x_dot_mps;
+    return sd.B_rtheta_Nms_per_rad * s.theta_dot_radps * s.theta_dot_radps +
+           sd.B_rpsi_Nms_per_rad * s.psi_dot_radps * s.psi_dot_radps +
+           sd.B_x_Ns_per_m * s.x_dot_mps * s.x_dot_mps;
   };
   const double E0 = energy(rig);
   double P_prev = damper_power(rig.boom().joint_state());

@@ -174,7 +174,7 @@ TEST(ConstraintBoom, LatchAndDisconnectWithoutASpike) {
   p.dp_TB_ownship_m = Vec3(-0.3, 0.1, 0.2);
   ConstraintRig rig(p);
   ConstraintBoom& boom = rig.boom();
-  const SpringDamperParams& sd = boom.params().spring_damper;
+  const BoomTuning& sd = boom.params().tuning;
   const ConstraintBoomGeometry& g = boom.params().geometry;
   double t_latch = -1.0, t_disc = -1.0;
   double max_excess_N = 0.0, max_ramp_N = 0.0, max_after_disc_N = 0.0, max_rate_after = 0.0;
@@ -300,11 +300,11 @@ TEST(ConstraintBoom, RefusesUnphysicalParameters) {
     return std::string("no error");
   };
   ConstraintBoomParams p;
-  p.spring_damper.F_rmpinit = 1.5;
-  EXPECT_EQ(message(p), "ConstraintBoom: F_rmpinit must be in [0, 1], found 1.500000");
+  p.tuning.F_rmpinit = 1.5;
+  EXPECT_EQ(message(p), "ConstraintBoom: F_rmpinit: found 1.5, expected a number in [0, 1]");
   p = ConstraintBoomParams{};
-  p.spring_damper.B_x_Nspm = -1.0;
-  EXPECT_EQ(message(p), "ConstraintBoom: spring and damper coefficients must be >= 0");
+  p.tuning.B_x_Ns_per_m = -1.0;
+  EXPECT_EQ(message(p), "ConstraintBoom: B_x: found -1, expected a finite number >= 0");
   p = ConstraintBoomParams{};
   p.bodies.telescope_mass_kg = 0.0;
   EXPECT_EQ(message(p), "ConstraintBoom: boom body masses must be > 0");

@@ -77,9 +77,9 @@ TEST(CoordinatesMemo, EveryAnswerIsThatOfTheStateAskedFor) {
 TEST(CoordinatesMemo, LawFromTheKeptJacobianIsTheLawFromTheState) {
   BoomParams p;
   p.geometry = turned_geometry();
-  p.K_rtheta = 3e5;
-  p.K_rpsi = 2e5;
-  p.K_x = 4e4;
+  p.tuning.K_rtheta_Nm_per_rad = 3e5;
+  p.tuning.K_rpsi_Nm_per_rad = 2e5;
+  p.tuning.K_x_N_per_m = 4e4;
   const GeometryRotations rot = geometry_rotations(p.geometry);
   CoordinatesMemo memo;
   for (const JointState& s : {state(0.08, -0.11, 3.2), state(-0.02, 0.07, 1.0)}) {

@@ -21,8 +21,8 @@ struct Kick {
 Kick one_substep(MomentModel model) {
   BoomSpec spec;
   spec.initial = InitialLatch::kLatched;
-  spec.params.K_rtheta = 4e5;
-  spec.params.K_rpsi = 6e5;
+  spec.params.tuning.K_rtheta_Nm_per_rad = 4e5;
+  spec.params.tuning.K_rpsi_Nm_per_rad = 6e5;
   spec.params.options.moment_model = model;
   const BoomGeometry& g = spec.params.geometry;
   const OwnshipKinematics o = test::ownship_with_uarrsi_at(g, p_TP_nozzle(g, 0.05, 0.08, 3.0));

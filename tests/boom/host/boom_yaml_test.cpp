@@ -25,10 +25,10 @@ std::string error_of(const std::string& text) {
 TEST(BoomYaml, DefaultsAreTheReferenceSheet) {
   const BoomSpec s = read("boom:\n  model: analytical\n");
   const BoomParams d;
-  EXPECT_EQ(s.params.B_rtheta, 2e6);
-  EXPECT_EQ(s.params.K_x, 2e3);
-  EXPECT_EQ(s.params.B_x, 1.5e4);
-  EXPECT_EQ(s.params.t_rmp, 2.0);
+  EXPECT_EQ(s.params.tuning.B_rtheta_Nms_per_rad, 2e6);
+  EXPECT_EQ(s.params.tuning.K_x_N_per_m, 2e3);
+  EXPECT_EQ(s.params.tuning.B_x_Ns_per_m, 1.5e4);
+  EXPECT_EQ(s.params.tuning.t_rmp_s, 2.0);
   EXPECT_EQ(s.params.geometry.p_TB_pivot_m, Vec3(-24.5, 0, 0));
   EXPECT_EQ(s.params.geometry.p_OB_uarrsi_m, Vec3(10.8, 0, -2.0));
   EXPECT_DOUBLE_EQ(s.params.geometry.nominal_elevation_rad, 30 * kDeg);
@@ -63,9 +63,9 @@ TEST(BoomYaml, ReadsEveryKeyWithItsUnit) {
 )");
   const BoomParams& p = s.params;
   EXPECT_EQ(s.initial, InitialLatch::kLatched);
-  EXPECT_EQ(p.K_rtheta, 1e5);
-  EXPECT_EQ(p.B_rpsi, 4e6);
-  EXPECT_EQ(p.M_rmpinit, 0.2);
+  EXPECT_EQ(p.tuning.K_rtheta_Nm_per_rad, 1e5);
+  EXPECT_EQ(p.tuning.B_rpsi_Nms_per_rad, 4e6);
+  EXPECT_EQ(p.tuning.M_rmpinit, 0.2);
   EXPECT_DOUBLE_EQ(p.geometry.theta_B_rad, -27 * kDeg);
   EXPECT_DOUBLE_EQ(p.geometry.nominal_azimuth_rad, 2 * kDeg);
   EXPECT_EQ(p.geometry.p_OB_uarrsi_m, Vec3(11, 0, -2.2));

@@ -33,10 +33,11 @@ Measured run_surge(double K_x, double B_x, double duration_s) {
   BoomSpec spec;
   spec.initial = InitialLatch::kLatched;
   BoomParams& p = spec.params;
-  p.K_x = K_x;
-  p.B_x = B_x;
-  p.K_rtheta = p.K_rpsi = 0;  // the paper's tuned values; the pivot dampers stay at 2e6
-  p.F_rmpinit = p.M_rmpinit = 1.0;
+  p.tuning.K_x_N_per_m = K_x;
+  p.tuning.B_x_Ns_per_m = B_x;
+  p.tuning.K_rtheta_Nm_per_rad = p.tuning.K_rpsi_Nm_per_rad =
+      0;  // the paper's tuned values; the pivot dampers stay at 2e6
+  p.tuning.F_rmpinit = p.tuning.M_rmpinit = 1.0;
   p.latch.nozzle_load_limit_N = 1e7;        // the stiff case holds 500 kN: no load disconnect here
   p.geometry.p_OB_uarrsi_m = Vec3::Zero();  // UARRSI at the CG: no moment, pure translation
   const BoomGeometry& g = p.geometry;

@@ -37,8 +37,8 @@ TEST(BoomCApi, ErrorCodesAndMessages) {
 
 TEST(BoomCApi, SameLoadsAsTheCppApi) {
   BoomParams p;
-  p.K_rtheta = 3e5;
-  p.K_rpsi = 2e5;
+  p.tuning.K_rtheta_Nm_per_rad = 3e5;
+  p.tuning.K_rpsi_Nm_per_rad = 2e5;
   TankerKinematics t;
   t.p_W_m = Vec3(100, -40, -7600);
   t.v_W_mps = Vec3(200, 30, 1);
@@ -103,8 +103,8 @@ struct LatchedCase {
     return to_c(o.p_W_m + v_W * t_s, v_W, o.R_W_OB, Vec3(0.0, 0.01, 0.0));
   }
   LatchedCase() {
-    p.K_rtheta = 2e5;
-    p.K_rpsi = 1e5;
+    p.tuning.K_rtheta_Nm_per_rad = 2e5;
+    p.tuning.K_rpsi_Nm_per_rad = 1e5;
     tanker = to_c(Vec3::Zero(), Vec3::Zero(), Mat3::Identity(), Vec3::Zero());
   }
 };
@@ -157,8 +157,8 @@ TEST(BoomCApi, NonFiniteStateIsAnErrorAndChangesNothing) {
   const LatchedCase k;
   aar_boom_params c;
   aar_boom_default_params(&c);
-  c.K_rtheta = k.p.K_rtheta;
-  c.K_rpsi = k.p.K_rpsi;
+  c.K_rtheta = k.p.tuning.K_rtheta_Nm_per_rad;
+  c.K_rpsi = k.p.tuning.K_rpsi_Nm_per_rad;
   aar_boom* b = create(c);
   aar_boom* clean = create(c);
   ASSERT_EQ(aar_boom_start_latched(b, 0.0), AAR_BOOM_OK);

@@ -156,8 +156,8 @@ OwnshipKinematics in_formation(const TankerKinematics& k, const Vec3& p_TB_cg,
 
 TEST(BoomKinematics, SteadyTurnInFormationGivesZeroRatesAndNoDamperLoad) {
   BoomParams p;
-  p.K_rtheta = 3e5;  // springs on, so the loads are not trivially zero
-  p.K_rpsi = 2e5;
+  p.tuning.K_rtheta_Nm_per_rad = 3e5;  // springs on, so the loads are not trivially zero
+  p.tuning.K_rpsi_Nm_per_rad = 2e5;
   const BoomGeometry& g = p.geometry;
   const Turn turn;
   // Formation slightly off nominal (springs load), ownship pitched 2 deg, yawed 1 deg.
@@ -166,7 +166,8 @@ TEST(BoomKinematics, SteadyTurnInFormationGivesZeroRatesAndNoDamperLoad) {
   const Vec3 p_TB_u = g.p_TB_pivot_m + R_TB_TP(g) * p_TP_nozzle(g, 0.03, -0.02, 3.1);
   const Vec3 p_TB_cg = p_TB_u - R_TB_OB * g.p_OB_uarrsi_m;
   BoomParams springs_only = p;
-  springs_only.B_rtheta = springs_only.B_rpsi = springs_only.B_x = 0;
+  springs_only.tuning.B_rtheta_Nms_per_rad = springs_only.tuning.B_rpsi_Nms_per_rad =
+      springs_only.tuning.B_x_Ns_per_m = 0;
   for (double t : {0.0, 10.0, 77.0}) {
     const TankerKinematics k = turn.at(t);
     const OwnshipKinematics o = in_formation(k, p_TB_cg, R_TB_OB);

@@ -35,21 +35,21 @@ Vec3 F_OB_for(const BoomParams& p, Kind kind, const Vec3& dir_W) {
   return latched_loads(p, still_tanker(), o).F_OB_N;
 }
 
-BoomParams only(double BoomParams::*field, double value) {
+BoomParams only(double BoomTuning::*field, double value) {
   BoomParams p = no_springs_or_dampers();
-  p.*field = value;
+  p.tuning.*field = value;
   return p;
 }
 
 // Proportionality: the same case with the parameter doubled gives twice the force (rounding).
-void expect_proportional(double BoomParams::*field, Kind kind, const Vec3& dir) {
+void expect_proportional(double BoomTuning::*field, Kind kind, const Vec3& dir) {
   const Vec3 F1 = F_OB_for(only(field, 1e5), kind, dir);
   const Vec3 F2 = F_OB_for(only(field, 2e5), kind, dir);
   EXPECT_LT((F2 - 2 * F1).norm(), 1e-12 * F2.norm());
 }
 
 TEST(Table2, KrthetaPushesBackToTheNominalCentreInHeave) {
-  const auto f = &BoomParams::K_rtheta;
+  const auto f = &BoomTuning::K_rtheta_Nm_per_rad;
   EXPECT_GT(F_OB_for(only(f, 1e6), Kind::kDisplaced, kUp).z(), 100.0);     // up -> pushed down
   EXPECT_LT(F_OB_for(only(f, 1e6), Kind::kDisplaced, kDown).z(), -100.0);  // down -> pushed up
   expect_proportional(f, Kind::kDisplaced, kUp);
@@ -59,7 +59,7 @@ TEST(Table2, KrthetaPushesBackToTheNominalCentreInHeave) {
 }
 
 TEST(Table2, BrthetaResistsHeaveMotion) {
-  const auto f = &BoomParams::B_rtheta;
+  const auto f = &BoomTuning::B_rtheta_Nms_per_rad;
   EXPECT_GT(F_OB_for(only(f, 2e6), Kind::kMoving, kUp).z(), 100.0);
   EXPECT_LT(F_OB_for(only(f, 2e6), Kind::kMoving, kDown).z(), -100.0);
   expect_proportional(f, Kind::kMoving, kUp);
@@ -70,7 +70,7 @@ TEST(Table2, BrthetaResistsHeaveMotion) {
 }
 
 TEST(Table2, KrpsiPushesBackToTheNominalCentreInSway) {
-  const auto f = &BoomParams::K_rpsi;
+  const auto f = &BoomTuning::K_rpsi_Nm_per_rad;
   EXPECT_GT(F_OB_for(only(f, 1e6), Kind::kDisplaced, kLeft).y(), 100.0);    // left -> pushed right
   EXPECT_LT(F_OB_for(only(f, 1e6), Kind::kDisplaced, kRight).y(), -100.0);  // right -> left
   expect_proportional(f, Kind::kDisplaced, kLeft);
@@ -82,7 +82,7 @@ TEST(Table2, KrpsiPushesBackToTheNominalCentreInSway) {
 }
 
 TEST(Table2, BrpsiResistsSwayMotion) {
-  const auto f = &BoomParams::B_rpsi;
+  const auto f = &BoomTuning::B_rpsi_Nms_per_rad;
   EXPECT_GT(F_OB_for(only(f, 2e6), Kind::kMoving, kLeft).y(), 100.0);
   EXPECT_LT(F_OB_for(only(f, 2e6), Kind::kMoving, kRight).y(), -100.0);
   expect_proportional(f, Kind::kMoving, kLeft);
@@ -90,7 +90,7 @@ TEST(Table2, BrpsiResistsSwayMotion) {
 }
 
 TEST(Table2, KxPushesTheOwnshipAwayFromTheTankerInSurge) {
-  const auto f = &BoomParams::K_x;
+  const auto f = &BoomTuning::K_x_N_per_m;
   // At the nominal point the telescope is pushed in by 2.5 m: it always pushes aft, and harder the
   // closer the ownship comes (towards the tanker), softer when it drops back.
   const double F_nominal = F_OB_for(only(f, 2e3), Kind::kDisplaced, Vec3::Zero()).x();
@@ -107,7 +107,7 @@ TEST(Table2, KxPushesTheOwnshipAwayFromTheTankerInSurge) {
 }
 
 TEST(Table2, BxResistsSurgeMotion) {
-  const auto f = &BoomParams::B_x;
+  const auto f = &BoomTuning::B_x_Ns_per_m;
   EXPECT_LT(F_OB_for(only(f, 1.5e4), Kind::kMoving, kFwd).x(), -100.0);  // closing: pushed aft
   EXPECT_GT(F_OB_for(only(f, 1.5e4), Kind::kMoving, kAft).x(), 100.0);   // opening: pulled fwd
   expect_proportional(f, Kind::kMoving, kFwd);
@@ -117,8 +117,8 @@ TEST(Table2, BxResistsSurgeMotion) {
 TEST(Table2, EveryDamperDissipatesForAnyMotion) {
   // With only dampers, the power F . v of the boom on the ownship is never positive.
   BoomParams p = no_springs_or_dampers();
-  p.B_rtheta = p.B_rpsi = 2e6;
-  p.B_x = 1.5e4;
+  p.tuning.B_rtheta_Nms_per_rad = p.tuning.B_rpsi_Nms_per_rad = 2e6;
+  p.tuning.B_x_Ns_per_m = 1.5e4;
   for (const Vec3& d : {kUp, kDown, kLeft, kRight, kFwd, kAft, Vec3(0.3, -0.5, 0.8).normalized()}) {
     EXPECT_LT(F_OB_for(p, Kind::kMoving, d).dot(0.3 * d), 0.0);
   }
@@ -144,12 +144,12 @@ TEST(BoomLoads, HandComputedCase) {
   //   M_OB = r x F_OB = (-r_z F_y, r_z F_x - r_x F_z, r_x F_y)
   //        = (-3804.99405469679, -18180.3784339406, -20546.9678953627)
   BoomParams p;
-  p.K_rtheta = 1e6;
-  p.B_rtheta = 2e6;
-  p.K_rpsi = 0;
-  p.B_rpsi = 2e6;
-  p.K_x = 2000;
-  p.B_x = 15000;
+  p.tuning.K_rtheta_Nm_per_rad = 1e6;
+  p.tuning.B_rtheta_Nms_per_rad = 2e6;
+  p.tuning.K_rpsi_Nm_per_rad = 0;
+  p.tuning.B_rpsi_Nms_per_rad = 2e6;
+  p.tuning.K_x_N_per_m = 2000;
+  p.tuning.B_x_Ns_per_m = 15000;
   const BoomGeometry& g = p.geometry;
   const OwnshipKinematics o =
       ownship_with_uarrsi_at(g, p_TP_nozzle(g, 0, 0, 2.5), Vec3(0.1, 0.2, 0.0));
@@ -180,8 +180,8 @@ TEST(BoomLoads, HandComputedCase) {
 TEST(BoomLoads, PaperAndExactMomentsDifferByTheErrataTerms) {
   // UARRSI 2 m above the CG (r_z = -2). A generic latched state with a side force.
   BoomParams p;
-  p.K_rpsi = 4e6;
-  p.K_rtheta = 2e5;
+  p.tuning.K_rpsi_Nm_per_rad = 4e6;
+  p.tuning.K_rtheta_Nm_per_rad = 2e5;
   const BoomGeometry& g = p.geometry;
   const OwnshipKinematics o =
       ownship_with_uarrsi_at(g, p_TP_nozzle(g, 0.04, 0.06, 3.0), Vec3(0.2, -0.1, 0.05));
@@ -208,8 +208,8 @@ TEST(BoomLoads, ExactTipForceIsTheInverseTransposeOfANumericalJacobian) {
   // J = d p_TP / d(theta, psi, x) by central differences of the forward map; the exact option
   // must satisfy J^T F_TP = (tau_theta, tau_psi, F_x), the paper's form only at psi = 0.
   BoomParams p;
-  p.K_rtheta = 3e5;
-  p.K_rpsi = 4e5;
+  p.tuning.K_rtheta_Nm_per_rad = 3e5;
+  p.tuning.K_rpsi_Nm_per_rad = 4e5;
   p.options.tip_force_model = TipForceModel::kExact;
   const BoomGeometry& g = p.geometry;
   const double th = 0.08, ps = 0.2, x = 2.0, h = 1e-6;
@@ -248,8 +248,8 @@ TEST(BoomLoads, ExactTipForcesDeliverTheGeneralisedPower) {
   int paper_misses = 0;
   for (int i = 0; i < 400; ++i) {
     BoomParams p;
-    p.K_rtheta = 3e5;
-    p.K_rpsi = 2e5;
+    p.tuning.K_rtheta_Nm_per_rad = 3e5;
+    p.tuning.K_rpsi_Nm_per_rad = 2e5;
     p.options.tip_force_model = TipForceModel::kExact;
     p.options.length_model = i % 2 ? LengthModel::kConstant : LengthModel::kCurrent;
     p.options.constant_length_m = 12.0;  // far from every length below: a wrong lever shows
@@ -294,7 +294,7 @@ TEST(BoomLoads, ExactTipForcesDeliverTheGeneralisedPower) {
 
 TEST(BoomLoads, LeverLengthCurrentOrConstant) {
   BoomParams p;
-  p.K_rtheta = 1e6;
+  p.tuning.K_rtheta_Nm_per_rad = 1e6;
   const BoomCoordinates q =
       coordinates_from_nozzle(p.geometry, p_TP_nozzle(p.geometry, 0.1, 0, 4.0), Vec3::Zero());
   EXPECT_NEAR(lever_length(p, q), 13.0, 1e-12);  // L = 17 - 4

@@ -221,7 +221,7 @@ TEST(Latch, TheStateColumnsCodesAreThePhasesInOrder) {
 // ---- through AnalyticalBoom: geometry drives the causes, loads only when latched -------------
 TEST(AnalyticalBoom, ZeroLoadUnlessLatchedAndRampedWhenLatched) {
   BoomParams p;
-  p.K_rtheta = 1e5;
+  p.tuning.K_rtheta_Nm_per_rad = 1e5;
   const BoomGeometry& g = p.geometry;
   // UARRSI 0.1 m below the free nozzle, closing slowly (moving up at 0.2 m/s).
   const Vec3 p_nom = p_TP_nozzle(g, 0, 0, g.nominal_x_m);
@@ -315,7 +315,7 @@ TEST(AnalyticalBoom, GeometryReachesEachEnvelopeCause) {
   }
   // Nozzle load over the limit.
   p.latch.nozzle_load_limit_N = 1000;  // below K_x x = 5000 N
-  p.F_rmpinit = 1.0;
+  p.tuning.F_rmpinit = 1.0;
   AnalyticalBoom b(p);
   b.start_latched(0.0);
   const BoomStep s =
@@ -365,7 +365,7 @@ TEST(AnalyticalBoom, AFastPassInAnyDirectionNeverLatches) {
 // start_latched(t) begins in steady contact: the ramp is complete at t itself.
 TEST(AnalyticalBoom, StartLatchedHasTheRampCompleteAtItsTime) {
   BoomParams p;  // F_rmpinit = M_rmpinit = 0.25, t_rmp = 2 s
-  p.K_rpsi = 1e5;
+  p.tuning.K_rpsi_Nm_per_rad = 1e5;
   const BoomGeometry& g = p.geometry;
   AnalyticalBoom b(p);
   b.start_latched(10.0);
@@ -378,7 +378,7 @@ TEST(AnalyticalBoom, StartLatchedHasTheRampCompleteAtItsTime) {
   EXPECT_EQ(s.F_OB_applied_N, s.loads.F_OB_N);
   EXPECT_EQ(s.M_OB_applied_Nm, s.loads.M_OB_Nm);
   EXPECT_GT(s.F_OB_applied_N.norm(), 100.0);
-  EXPECT_EQ(b.latch().t_latched_s, 10.0 - p.t_rmp);
+  EXPECT_EQ(b.latch().t_latched_s, 10.0 - p.tuning.t_rmp_s);
 }
 
 // Values that make no physical sense are refused, each naming its field.
@@ -433,7 +433,7 @@ TEST(AnalyticalBoom, RefusesValuesThatMakeNoPhysicalSense) {
 
 TEST(AnalyticalBoom, RefusesBadParameters) {
   BoomParams p;
-  p.B_x = -1;
+  p.tuning.B_x_Ns_per_m = -1;
   try {
     AnalyticalBoom b(p);
     FAIL() << "no throw";

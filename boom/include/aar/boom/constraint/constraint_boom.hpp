@@ -23,6 +23,7 @@
 #include <memory>
 
 #include "aar/boom/constraint/constraint_geometry.hpp"
+#include "aar/boom/model/boom_params.hpp"
 #include "aar/dynamics/action.hpp"
 #include "aar/dynamics/rigid_body.hpp"
 #include "aar/dynamics/world.hpp"
@@ -38,25 +39,11 @@ namespace aar::boom {
 class GimbalJoint;
 class TelescopeJoint;
 
-/// The nine tuning parameters that apply to the constraint boom (M_rmpinit does not: the spherical
-/// joint transmits a force only, the moment on the ownship is r x F).
-struct SpringDamperParams {
-  double K_rtheta_Nmprad = 0.0;   ///< pitch spring [N m/rad], >= 0
-  double B_rtheta_Nmsprad = 2e6;  ///< pitch damper [N m s/rad], >= 0
-  double K_rpsi_Nmprad = 0.0;     ///< yaw spring [N m/rad], >= 0
-  double B_rpsi_Nmsprad = 2e6;    ///< yaw damper [N m s/rad], >= 0
-  double K_x_Npm = 2e3;           ///< telescope spring [N/m], >= 0
-  double B_x_Nspm = 1.5e4;        ///< telescope damper [N s/m], >= 0
-  double F_rmpinit = 0.1;         ///< ramp factor at latch, [0, 1]
-  double t_rmp_s = 1.0;           ///< ramp time [s], > 0
-};
-
-/// Ramp factor F_rmp at time t_s for a latch at t_latch_s: linear from F_rmpinit to 1 over t_rmp.
-double ramp_factor(const SpringDamperParams& p, double t_s, double t_latch_s) noexcept;
-
-/// The paper's linear law tau = -K q - B q_dot on each coordinate, times the ramp factor.
-JointLoads linear_spring_damper(const SpringDamperParams& p, const JointState& s,
-                                double ramp) noexcept;
+/// The paper's linear law tau = -K q - B q_dot on each joint coordinate (the one law of both boom
+/// models, spring_damper_law in boom_loads.hpp), times the ramp factor. M_rmpinit does not apply
+/// to the constraint boom: the spherical joint transmits a force only, the moment on the ownship
+/// is r x F.
+JointLoads linear_spring_damper(const BoomTuning& p, const JointState& s, double ramp) noexcept;
 
 /// A spring-damper law: joint loads from the joint state at time t_s, latched at t_latch_s.
 using JointLoadLaw = std::function<JointLoads(const JointState& s, double t_s, double t_latch_s)>;
@@ -81,7 +68,7 @@ struct HoldControllerParams {
 struct ConstraintBoomParams {
   ConstraintBoomGeometry geometry;
   BoomBodyParams bodies;
-  SpringDamperParams spring_damper;
+  BoomTuning tuning;
   HoldControllerParams hold;
   double x_nominal_m = 2.5;  ///< trim retraction [m]
   double uarrsi_erp = 0.8;   ///< ERP of the spherical joint (bullet-notes: cuts drift 4x)

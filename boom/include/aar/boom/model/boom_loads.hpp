@@ -14,6 +14,13 @@ struct GeneralisedForces {
   double tau_psi_Nm = 0.0;
   double F_x_N = 0.0;
 };
+/// The paper's three spring-dampers (section 3.3), the one law of both boom models:
+/// tau_theta = -K_rtheta theta - B_rtheta theta_dot, tau_psi likewise, F_x = -K_x x - B_x x_dot
+/// (before the ramp).
+GeneralisedForces spring_damper_law(const BoomTuning& t, double theta_rad, double theta_dot_radps,
+                                    double psi_rad, double psi_dot_radps, double x_m,
+                                    double x_dot_mps) noexcept;
+/// spring_damper_law on the analytical coordinates.
 GeneralisedForces generalised_forces(const BoomParams& p, const BoomCoordinates& q) noexcept;
 
 /// d_b [m]: the current length L(x) (default) or the paper's constant.

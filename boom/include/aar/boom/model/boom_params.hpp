@@ -87,48 +87,56 @@ struct BoomOptions {
   MomentModel moment_model = MomentModel::kExact;
 };
 
-/// The boom's parameters. The nine tuning parameters of the paper (tables 2 and 3) come first.
-struct BoomParams {
-  double K_rtheta = 0.0;    ///< pitch spring at the pivot [N m/rad], >= 0
-  double B_rtheta = 2.0e6;  ///< pitch damper at the pivot [N m s/rad], >= 0
-  double K_rpsi = 0.0;      ///< yaw spring at the pivot [N m/rad], >= 0
-  double B_rpsi = 2.0e6;    ///< yaw damper at the pivot [N m s/rad], >= 0
-  double K_x = 2.0e3;       ///< telescope spring [N/m], >= 0
-  double B_x = 1.5e4;       ///< telescope damper [N s/m], >= 0
-  double F_rmpinit = 0.25;  ///< force ramp value at latch, [0, 1]
-  double M_rmpinit = 0.25;  ///< moment ramp value at latch, [0, 1]
-  double t_rmp = 2.0;       ///< ramp duration [s], >= 0 (0: no ramp)
+/// The nine tuning parameters of the paper (tables 2 and 3): the three spring-dampers and the
+/// ramp. Each field is named as its scenario key, unit included. Shared by both boom models.
+struct BoomTuning {
+  double K_rtheta_Nm_per_rad = 0.0;     ///< pitch spring at the pivot [N m/rad], >= 0
+  double B_rtheta_Nms_per_rad = 2.0e6;  ///< pitch damper at the pivot [N m s/rad], >= 0
+  double K_rpsi_Nm_per_rad = 0.0;       ///< yaw spring at the pivot [N m/rad], >= 0
+  double B_rpsi_Nms_per_rad = 2.0e6;    ///< yaw damper at the pivot [N m s/rad], >= 0
+  double K_x_N_per_m = 2.0e3;           ///< telescope spring [N/m], >= 0
+  double B_x_Ns_per_m = 1.5e4;          ///< telescope damper [N s/m], >= 0
+  double F_rmpinit = 0.25;              ///< force ramp value at latch, [0, 1]
+  double M_rmpinit = 0.25;              ///< moment ramp value at latch, [0, 1]
+  double t_rmp_s = 2.0;                 ///< ramp duration [s], >= 0 (0: no ramp)
+};
 
+/// The boom's parameters.
+struct BoomParams {
+  BoomTuning tuning;
   BoomGeometry geometry;
   BoomEnvelope envelope;
   LatchParams latch;
   BoomOptions options;
 };
 
-/// One of the nine tuning parameters: its field's name, its scenario key (the unit in the name;
-/// the key of PluginInstance::set_parameter too), its unit, the range validation_error accepts,
-/// and the field. SI units either way.
+/// One of the nine tuning parameters: its name in the paper and the C API, its scenario key (the
+/// field's name in BoomTuning, the key of PluginInstance::set_parameter too), its unit, the range
+/// tuning_problem accepts, and the field. SI units.
 struct TuningParameter {
-  std::string_view name;  ///< "K_rtheta", as in BoomParams and aar_boom_params
+  std::string_view name;  ///< "K_rtheta", as in the paper and aar_boom_params
   std::string_view key;   ///< "K_rtheta_Nm_per_rad", as in the scenario's boom section
   std::string_view unit;  ///< "N m/rad" ("1" for a pure number)
   double min;             ///< the accepted range, closed (max: +infinity for no bound)
   double max;
-  double BoomParams::*field;  ///< &BoomParams::K_rtheta
+  double BoomTuning::*field;  ///< &BoomTuning::K_rtheta_Nm_per_rad
 };
 inline constexpr double kNoUpperBound = std::numeric_limits<double>::infinity();
 /// The nine, in the paper's order (K_rtheta, B_rtheta, K_rpsi, B_rpsi, K_x, B_x, F_rmpinit,
 /// M_rmpinit, t_rmp).
 inline constexpr std::array<TuningParameter, 9> kTuningParameters = {{
-    {"K_rtheta", "K_rtheta_Nm_per_rad", "N m/rad", 0.0, kNoUpperBound, &BoomParams::K_rtheta},
-    {"B_rtheta", "B_rtheta_Nms_per_rad", "N m s/rad", 0.0, kNoUpperBound, &BoomParams::B_rtheta},
-    {"K_rpsi", "K_rpsi_Nm_per_rad", "N m/rad", 0.0, kNoUpperBound, &BoomParams::K_rpsi},
-    {"B_rpsi", "B_rpsi_Nms_per_rad", "N m s/rad", 0.0, kNoUpperBound, &BoomParams::B_rpsi},
-    {"K_x", "K_x_N_per_m", "N/m", 0.0, kNoUpperBound, &BoomParams::K_x},
-    {"B_x", "B_x_Ns_per_m", "N s/m", 0.0, kNoUpperBound, &BoomParams::B_x},
-    {"F_rmpinit", "F_rmpinit", "1", 0.0, 1.0, &BoomParams::F_rmpinit},
-    {"M_rmpinit", "M_rmpinit", "1", 0.0, 1.0, &BoomParams::M_rmpinit},
-    {"t_rmp", "t_rmp_s", "s", 0.0, kNoUpperBound, &BoomParams::t_rmp},
+    {"K_rtheta", "K_rtheta_Nm_per_rad", "N m/rad", 0.0, kNoUpperBound,
+     &BoomTuning::K_rtheta_Nm_per_rad},
+    {"B_rtheta", "B_rtheta_Nms_per_rad", "N m s/rad", 0.0, kNoUpperBound,
+     &BoomTuning::B_rtheta_Nms_per_rad},
+    {"K_rpsi", "K_rpsi_Nm_per_rad", "N m/rad", 0.0, kNoUpperBound, &BoomTuning::K_rpsi_Nm_per_rad},
+    {"B_rpsi", "B_rpsi_Nms_per_rad", "N m s/rad", 0.0, kNoUpperBound,
+     &BoomTuning::B_rpsi_Nms_per_rad},
+    {"K_x", "K_x_N_per_m", "N/m", 0.0, kNoUpperBound, &BoomTuning::K_x_N_per_m},
+    {"B_x", "B_x_Ns_per_m", "N s/m", 0.0, kNoUpperBound, &BoomTuning::B_x_Ns_per_m},
+    {"F_rmpinit", "F_rmpinit", "1", 0.0, 1.0, &BoomTuning::F_rmpinit},
+    {"M_rmpinit", "M_rmpinit", "1", 0.0, 1.0, &BoomTuning::M_rmpinit},
+    {"t_rmp", "t_rmp_s", "s", 0.0, kNoUpperBound, &BoomTuning::t_rmp_s},
 }};
 /// The tuning parameter with this scenario key, or null.
 const TuningParameter* tuning_parameter_by_key(std::string_view key) noexcept;
@@ -144,6 +152,9 @@ struct ParamsProblem {
   std::string message() const;  ///< "<field>: found <found>, expected <expected>"
 };
 
+/// Checks the nine against their declared ranges (kTuningParameters); the first problem found
+/// (the field named as in the paper, "K_x"), or nullopt.
+std::optional<ParamsProblem> tuning_problem(const BoomTuning& t);
 /// Checks every field; the first problem found, or nullopt when every value is valid.
 std::optional<ParamsProblem> first_problem(const BoomParams& p);
 /// first_problem()'s message, or "" when valid.
