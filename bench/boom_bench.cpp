@@ -4,6 +4,7 @@
 
 #include "aar/boom/host/analytical_boom_action.hpp"
 #include "aar/boom/model/analytical_boom.hpp"
+#include "aar/dynamics/body_state_reader.hpp"
 #include "aar/dynamics/world.hpp"
 
 namespace {
@@ -83,8 +84,10 @@ void BM_WorldSubstepWithBoom(benchmark::State& state) {
   aar::RigidBodyState s0;
   s0.p_W_m = c.o.p_W_m;
   aar::RigidBody& body = world.add_body(std::make_unique<aar::RigidBody>(mp, s0));
-  AnalyticalBoomAction action(
-      &body, [] { return aar::TankerState{}; }, spec, nullptr);
+  aar::BodyStateReader action_state(&body);
+  const aar::TankerState action_tanker{};
+  AnalyticalBoomAction action(&body, &action_state.state, &action_tanker, spec, nullptr);
+  world.add_action(&action_state);
   world.add_action(&action);
   for (auto _ : state) {
     world.step_substeps(1);

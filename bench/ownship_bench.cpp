@@ -46,8 +46,8 @@ void BM_OwnshipLoadsPure(benchmark::State& state) {
 }
 BENCHMARK(BM_OwnshipLoadsPure);
 
-// A World substep with the ownship's full action chain (controls, atmosphere, aero, engines,
-// ground effect), and the same world with no actions: the difference is the ownship's cost.
+// A World substep with the ownship's step (controls, atmosphere, aero, engines, ground effect),
+// and the same world with no actions: the difference is the ownship's cost.
 void BM_WorldSubstep(benchmark::State& state, bool with_ownship) {
   aar::World world({1.0 / 240.0, 9.80665});
   aar::RigidBody& body = world.add_body(
@@ -55,9 +55,9 @@ void BM_WorldSubstep(benchmark::State& state, bool with_ownship) {
   aar::Ownship own(params(), &body);
   own.base_controls = trimmed().controls;
   own.engines() = trimmed().engines;
-  aar::OwnshipActions actions(&own);
+  aar::OwnshipAction action(&own);
   if (with_ownship) {
-    actions.add_to(world);
+    world.add_action(&action);
   }
   for (auto _ : state) {
     world.step_substeps(1);
@@ -67,27 +67,23 @@ void BM_WorldSubstep(benchmark::State& state, bool with_ownship) {
 BENCHMARK_CAPTURE(BM_WorldSubstep, with_ownship_actions, true);
 BENCHMARK_CAPTURE(BM_WorldSubstep, body_only, false);
 
-// The three force actions alone (aero, engines, ground effect) on a body, without the world step.
-void BM_AeroEnginesGroundEffectActions(benchmark::State& state) {
+// The ownship's step alone (controls, atmosphere, aero, engines, ground effect) on a fixed state,
+// without the world step.
+void BM_OwnshipStep(benchmark::State& state) {
   aar::World world({1.0 / 240.0, 9.80665});
   aar::RigidBody& body = world.add_body(
       std::make_unique<aar::RigidBody>(aar::with_mass(params(), 65000).mass, trimmed().body));
   aar::Ownship own(params(), &body);
   own.base_controls = trimmed().controls;
   own.engines() = trimmed().engines;
-  aar::OwnshipActions actions(&own);
   const aar::SubstepContext ctx{0.0, 1.0 / 240.0, 0};
-  actions.controls.apply(ctx);
-  actions.atmosphere.apply(ctx);
+  const aar::RigidBodyState s = body.state();
   for (auto _ : state) {
-    actions.aero.apply(ctx);
-    actions.engines.apply(ctx);
-    actions.ground_effect.apply(ctx);
-    body.bullet().clearForces();
+    benchmark::DoNotOptimize(own.step(ctx, s));
   }
   state.SetItemsProcessed(state.iterations());
 }
-BENCHMARK(BM_AeroEnginesGroundEffectActions);
+BENCHMARK(BM_OwnshipStep);
 
 void BM_Trim(benchmark::State& state) {
   for (auto _ : state) {

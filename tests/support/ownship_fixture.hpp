@@ -32,7 +32,7 @@ struct SimOwnship {
   RigidBody* body = nullptr;
   EventLog events;
   std::unique_ptr<Ownship> own;
-  std::unique_ptr<OwnshipActions> actions;
+  std::unique_ptr<OwnshipAction> action;
 
   SimOwnship(const AircraftParams& p, const TrimSpec& spec, double rate_hz = 240.0)
       : params(with_mass(p, spec.mass_kg)),
@@ -44,9 +44,11 @@ struct SimOwnship {
     own->engines() = trim.engines;
     own->v_W_wind_mps = spec.v_W_wind_mps;
     own->ground_altitude_m = spec.ground_altitude_m;
-    actions = std::make_unique<OwnshipActions>(own.get());
-    actions->add_to(world);
+    action = std::make_unique<OwnshipAction>(own.get(), &wake);
+    world.add_action(action.get());
   }
+  /// The induced air the ownship flies through (a test's stand-in wake writes it).
+  InducedAir wake;
   /// Air-relative speed now [m/s].
   double tas() const { return (body->v_W() - own->v_W_wind_mps).norm(); }
 };

@@ -27,11 +27,13 @@ BoomParams params_for(const BoomSpec& spec) {
 }  // namespace
 
 AnalyticalBoomAction::AnalyticalBoomAction(aar::RigidBody* ownship,
-                                           std::function<aar::TankerState()> tanker,
-                                           const BoomSpec& spec, aar::EventLog* events,
-                                           double t_start_s, bool apply_loads)
+                                           const aar::RigidBodyState* ownship_now,
+                                           const aar::TankerState* tanker_now, const BoomSpec& spec,
+                                           aar::EventLog* events, double t_start_s,
+                                           bool apply_loads)
     : ownship_(ownship),
-      tanker_(std::move(tanker)),
+      ownship_now_(ownship_now),
+      tanker_now_(tanker_now),
       model_(params_for(spec)),
       driver_(spec.disconnect_at_s, events),
       loads_model_(spec.model != BoomModel::kNone),
@@ -45,7 +47,7 @@ AnalyticalBoomAction::AnalyticalBoomAction(aar::RigidBody* ownship,
 
 void AnalyticalBoomAction::apply(const aar::SubstepContext& ctx) {
   const LatchDriver::Requests r = driver_.take(ctx.t_s, ctx.dt_s);
-  model_.update_into(&last_, ctx.t_s, to_kinematics(tanker_()), to_kinematics(ownship_->state()),
+  model_.update_into(&last_, ctx.t_s, to_kinematics(*tanker_now_), to_kinematics(*ownship_now_),
                      r.disconnect_command, r.boom_strike);
   if (!loads_model_) {
     // model: none (the trainer before the boom model): no boom loads anywhere (the nozzle-load

@@ -216,7 +216,8 @@ class BoomPlugin final : public aar::PluginInstance, public aar::StepObserver {
       build_constraint(ctx);
     } else {
       action_ = std::make_unique<aar::boom::AnalyticalBoomAction>(
-          &ctx.ownship, ctx.tanker_state, spec_, &ctx.events, world_.time_s(), loads_enabled_);
+          &ctx.ownship, &ctx.inputs.ownship, &ctx.inputs.tanker, spec_, &ctx.events,
+          world_.time_s(), loads_enabled_);
       world_.add_action(action_.get());
       action_->add_columns(ctx.outputs);
       driver_ = &action_->driver();
@@ -304,9 +305,9 @@ class BoomPlugin final : public aar::PluginInstance, public aar::StepObserver {
     if (action_) {
       // The analytical boom: its coordinates (at the UARRSI when latched, else nominal) on the
       // tanker as it is now.
-      pose = [this, tanker = ctx.tanker_state, R_TB_TP = aar::boom::R_TB_TP(params_.geometry)] {
-        return aar::boom::pose_from_coordinates(tanker(), R_TB_TP, params_.geometry.p_TB_pivot_m,
-                                                action_->last().coordinates);
+      pose = [this, inputs = &ctx.inputs, R_TB_TP = aar::boom::R_TB_TP(params_.geometry)] {
+        return aar::boom::pose_from_coordinates(
+            inputs->tanker, R_TB_TP, params_.geometry.p_TB_pivot_m, action_->last().coordinates);
       };
     } else {
       pose = [this] {

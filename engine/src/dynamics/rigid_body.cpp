@@ -3,20 +3,9 @@
 #include <BulletCollision/CollisionShapes/btSphereShape.h>
 #include <BulletDynamics/Dynamics/btRigidBody.h>
 
-#include <cstdint>
-#include <cstring>
-
 #include "aar/dynamics/bullet_conversions.hpp"
 
 namespace aar {
-namespace {
-std::uint64_t bits_of(double d) {
-  std::uint64_t u;
-  std::memcpy(&u, &d, sizeof u);
-  return u;
-}
-}  // namespace
-
 RigidBody::RigidBody(const MassProperties& mp, const RigidBodyState& initial,
                      std::unique_ptr<btCollisionShape> shape, GyroscopicTerm gyro)
     : mp_(mp), pa_(principal_axes(mp.inertia_OB())), J_OB_(mp.inertia_OB()), gyro_(gyro) {
@@ -46,34 +35,10 @@ RigidBody::RigidBody(const MassProperties& mp, const RigidBodyState& initial,
 
 RigidBody::~RigidBody() = default;
 
-const RigidBodyState& RigidBody::state_ref() const {
-  const btTransform& tr = body_->getCenterOfMassTransform();
-  const btMatrix3x3& basis = tr.getBasis();
-  const btVector3* const rows[6] = {&basis[0],
-                                    &basis[1],
-                                    &basis[2],
-                                    &tr.getOrigin(),
-                                    &body_->getLinearVelocity(),
-                                    &body_->getAngularVelocity()};
-  bool same = state_valid_;
-  for (int i = 0; i < 6 && same; ++i) {
-    for (int j = 0; j < 3 && same; ++j) {
-      same = bits_of((*rows[i])[j]) == state_key_[3 * i + j];
-    }
-  }
-  if (!same) {
-    // w_OB() with the attitude looked up once (the same product, so the same bits).
-    const Mat3& R = R_W_OB();
-    state_cached_ = {p_W(), v_W(), R, R.transpose() * to_eigen(body_->getAngularVelocity())};
-    for (int i = 0; i < 6; ++i) {
-      for (int j = 0; j < 3; ++j) {
-        state_key_[3 * i + j] = bits_of((*rows[i])[j]);
-      }
-    }
-    state_valid_ = true;
-    ++state_generation_;
-  }
-  return state_cached_;
+RigidBodyState RigidBody::state() const {
+  // w_OB() with the attitude looked up once.
+  const Mat3 R = R_W_OB();
+  return {p_W(), v_W(), R, R.transpose() * to_eigen(body_->getAngularVelocity())};
 }
 
 Vec3 RigidBody::p_W() const {
@@ -82,27 +47,8 @@ Vec3 RigidBody::p_W() const {
 Vec3 RigidBody::v_W() const {
   return to_eigen(body_->getLinearVelocity());
 }
-const Mat3& RigidBody::R_W_OB() const {
-  const btMatrix3x3& basis = body_->getCenterOfMassTransform().getBasis();
-  // Compared bit for bit (+0 and -0, or two NaNs, must not be taken for each other), one 64-bit
-  // word per element: no call, no wide reload of narrow stores.
-  bool same = R_W_OB_valid_;
-  for (int i = 0; i < 3 && same; ++i) {
-    for (int j = 0; j < 3 && same; ++j) {
-      same = bits_of(basis[i][j]) == R_W_P_key_[3 * i + j];
-    }
-  }
-  if (!same) {
-    const Mat3 R_W_P = to_eigen_matrix(basis);
-    R_W_OB_cached_ = R_W_P * pa_.R_OB_P.transpose();
-    for (int i = 0; i < 3; ++i) {
-      for (int j = 0; j < 3; ++j) {
-        R_W_P_key_[3 * i + j] = bits_of(basis[i][j]);
-      }
-    }
-    R_W_OB_valid_ = true;
-  }
-  return R_W_OB_cached_;
+Mat3 RigidBody::R_W_OB() const {
+  return to_eigen_matrix(body_->getCenterOfMassTransform().getBasis()) * pa_.R_OB_P.transpose();
 }
 
 Euler321 RigidBody::euler() const {
@@ -147,7 +93,7 @@ void RigidBody::set_state(const RigidBodyState& s) {
 }
 
 void RigidBody::apply_force_OB(const Vec3& F_OB, const Vec3& p_OB_point) {
-  const Mat3& R = R_W_OB();
+  const Mat3 R = R_W_OB();
   body_->applyForce(to_bt(R * F_OB), to_bt(R * p_OB_point));
 }
 void RigidBody::apply_force_OB(const Vec3& F_OB) {
@@ -161,7 +107,7 @@ void RigidBody::apply_moment_OB(const Vec3& M_OB) {
 }
 
 void RigidBody::apply_wrench_OB(const Vec3& F_OB, const Vec3& M_OB) {
-  const Mat3& R = R_W_OB();
+  const Mat3 R = R_W_OB();
   body_->applyCentralForce(to_bt(R * F_OB));
   body_->applyTorque(to_bt(R * M_OB));
 }

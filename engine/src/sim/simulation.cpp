@@ -16,7 +16,6 @@
 #include "aar/assets/start_clearance.hpp"
 #include "aar/core/units.hpp"
 #include "aar/dynamics/constant_load.hpp"
-#include "aar/dynamics/same_bits.hpp"
 #include "aar/io/number_text.hpp"
 #include "aar/output/binary_time_history.hpp"
 #include "aar/tanker/tanker_path.hpp"
@@ -96,6 +95,34 @@ class Simulation::EventFirer final : public Action {
   }
   Simulation* s_;
   std::size_t next_ = 0;
+};
+
+// The one place that fills a substep's inputs (time, ownship state, tanker state), at the start
+// of the substep, and runs the ownship's models on them in their fixed order: the wake's induced
+// air sampled on the tanker and ownship states, then Ownship::step (controls, atmosphere, aero,
+// engines, ground effect). The boom plugin's actions, registered after, read the same inputs.
+class Simulation::SubstepInputs final : public Action {
+ public:
+  explicit SubstepInputs(Simulation* s) : s_(s) {}
+  void apply(const SubstepContext& ctx) override {
+    StepInputs& in = s_->inputs_;
+    in.t_s = ctx.t_s;
+    in.dt_s = ctx.dt_s;
+    in.ownship = s_->body_->state();
+    if (s_->tanker_path_) in.tanker = s_->tanker_path_->state(ctx.t_s);
+    InducedAir wake;
+    if (s_->wake_field_) {
+      s_->wake_last_ = s_->wake_sampler_->sample(*s_->wake_field_, in.tanker, in.ownship);
+      wake.v_OB_mps = s_->wake_last_.v_OB_wake_mps;
+      wake.w_OB_radps = s_->wake_last_.w_OB_wake_radps;
+    }
+    const Wrench w = s_->ownship_->step(ctx, in.ownship, wake);
+    s_->body_->apply_wrench_OB(w.F_OB_N, w.M_OB_Nm);
+  }
+  std::string_view name() const override { return "ownship"; }
+
+ private:
+  Simulation* s_;
 };
 
 Simulation::Simulation(const ScenarioSpec& spec) : spec_(spec) {
@@ -193,10 +220,8 @@ void Simulation::load_boom_model(const AircraftParams& aircraft) {
 
 Simulation::~Simulation() {
   boom_.reset();  // unregisters its actions while the World is alive
-  if (ownship_actions_) {
-    for (Action* a : ownship_actions_->in_order(wake_action_.get())) {
-      world_->remove_action(a);
-    }
+  if (substep_inputs_) {
+    world_->remove_action(substep_inputs_.get());
   }
   if (workload_) {
     world_->remove_observer(workload_.get());
@@ -259,15 +284,12 @@ void Simulation::build_ownship(const AircraftParams& aircraft) {
       points.push_back({p.name, p.p_OB_m});
     }
     wake_sampler_ = std::make_unique<WakeSampler>(points);
-    wake_action_ = std::make_unique<WakeAction>(
-        *wake_field_, *wake_sampler_, *body_, [this](double tt) { return tanker_path_->state(tt); },
-        &ownship_->airflow());
   }
-  ownship_actions_ = std::make_unique<OwnshipActions>(ownship_.get());
-  ownship_actions_->aero_on = spec_.forces.aero;
-  ownship_actions_->engines_on = spec_.forces.engines;
-  ownship_actions_->ground_effect_on = spec_.forces.ground_effect;
-  ownship_actions_->add_to(*world_, wake_action_.get());
+  ownship_->forces.aero = spec_.forces.aero;
+  ownship_->forces.engines = spec_.forces.engines;
+  ownship_->forces.ground_effect = spec_.forces.ground_effect;
+  substep_inputs_ = std::make_unique<SubstepInputs>(this);
+  world_->add_action(substep_inputs_.get());
   workload_ = std::make_unique<WorkloadObserver>(ownship_.get());
   world_->add_observer(workload_.get());
 
@@ -346,13 +368,8 @@ void Simulation::build_ownship(const AircraftParams& aircraft) {
   if (boom_model_) {
     // Created once the ownship sits at its start: the constraint boom builds its bodies and
     // joints around the ownship as it finds it. Its columns follow ours (t_s leads).
-    PluginContext ctx{*world_,
-                      *body_,
-                      [this] { return tanker_now(); },
-                      series_,
-                      events_,
-                      tanker_path_.get(),
-                      ownship_shape_.get()};
+    PluginContext ctx{
+        *world_, *body_, inputs_, series_, events_, tanker_path_.get(), ownship_shape_.get()};
     boom_ = boom_model_->instantiate(ctx);
   }
   trim_summary_["alpha_rad"] = t.alpha_rad;
@@ -365,24 +382,13 @@ void Simulation::build_ownship(const AircraftParams& aircraft) {
 
   if (spec_.pilot.model == PilotSpec::Model::kHoldPosition) {
     const Vec3 p_TB_target = *p_TB_contact_ + spec_.pilot.target_offset_TB_m;
-    // The heading is the tanker's, an atan2 of its attitude: kept for the last attitude (its bits
-    // as key), since on a straight the attitude does not change.
-    struct HeadingMemo {
-      bool valid = false;
-      Mat3 R_W_TB = Mat3::Zero();
-      double psi_rad = 0.0;
-    };
-    PilotTargetFn target = [this, p_TB_target, memo = HeadingMemo{}](double tt) mutable {
+    // The target moves with the tanker; its heading is the tanker's.
+    PilotTargetFn target = [this, p_TB_target](double tt) {
       const TankerState T = tanker_path_->state(tt);
       PilotTarget pt;
       pt.p_W_m = T.p_W_point(p_TB_target);
       pt.v_W_mps = T.v_W_point(p_TB_target);
-      if (!memo.valid || !same_bits(memo.R_W_TB, T.R_W_TB)) {
-        memo.psi_rad = euler_321_psi(T.R_W_TB.transpose());
-        memo.R_W_TB = T.R_W_TB;
-        memo.valid = true;
-      }
-      pt.heading_rad = memo.psi_rad;
+      pt.heading_rad = euler_321_psi(T.R_W_TB.transpose());
       return pt;
     };
     pilot_ = std::make_unique<HoldPositionPilot>(spec_.pilot.gains, ownship_->base_controls,
@@ -451,14 +457,14 @@ void Simulation::add_columns() {
     ts.add_column("tanker_theta_rad", &r->tanker_euler.theta);
     ts.add_column("tanker_psi_rad", &r->tanker_euler.psi);
   }
-  if (wake_action_) {
-    const WakeAction* wa = wake_action_.get();
+  if (wake_field_) {
+    const WakeLoads* wa = &wake_last_;
     for (int i = 0; i < 3; ++i) {
-      ts.add_column(std::string("v_OB_wake_") + kAxes[i] + "_mps", &wa->last().v_OB_wake_mps[i]);
+      ts.add_column(std::string("v_OB_wake_") + kAxes[i] + "_mps", &wa->v_OB_wake_mps[i]);
     }
     const char* wr[3] = {"p_wake_radps", "q_wake_radps", "r_wake_radps"};
     for (int i = 0; i < 3; ++i) {
-      ts.add_column(wr[i], &wa->last().w_OB_wake_radps[i]);
+      ts.add_column(wr[i], &wa->w_OB_wake_radps[i]);
     }
   }
 }
@@ -477,11 +483,7 @@ void Simulation::read_state_columns() {
         T.R_W_TB.transpose() * (b->p_W_point(ownship_->params().p_OB_uarrsi_m) - T.p_W_m);
     r->dp_TB_uarrsi_m = p_TB_contact_ ? Vec3(p_TB - *p_TB_contact_) : Vec3::Zero();
     r->tanker_p_W_m = T.p_W_m;
-    if (!r->tanker_euler_valid || !same_bits(r->tanker_R_W_TB, T.R_W_TB)) {
-      r->tanker_euler = euler_321_from_dcm(T.R_W_TB.transpose());
-      r->tanker_R_W_TB = T.R_W_TB;
-      r->tanker_euler_valid = true;
-    }
+    r->tanker_euler = euler_321_from_dcm(T.R_W_TB.transpose());
   }
 }
 

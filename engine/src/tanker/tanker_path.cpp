@@ -1,8 +1,6 @@
 #include "aar/tanker/tanker_path.hpp"
 
 #include <cmath>
-#include <cstdint>
-#include <cstring>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -41,6 +39,13 @@ TankerPath::TankerPath(const TankerPathParams& params) : params_(params) {
     t_straight_ = params_.straight_length_m / params_.speed_mps;
     t_half_turn_ = units::kPi / std::abs(omega_);
   }
+  // The straights' two headings (psi0, and psi0 + pi on a racetrack's way back): their direction
+  // and attitude are constants of the path.
+  for (int i = 0; i < 2; ++i) {
+    const double psi = params_.heading_rad + i * units::kPi;
+    legs_[i].dir = Vec3(std::cos(psi), std::sin(psi), 0.0);
+    legs_[i].R_W_TB = rotation_W_from_euler(psi, 0.0, 0.0);
+  }
 }
 
 double TankerPath::turn_radius_m() const {
@@ -48,24 +53,10 @@ double TankerPath::turn_radius_m() const {
                        : params_.speed_mps / std::abs(omega_);
 }
 
-const TankerPath::Heading& TankerPath::heading(double psi) const noexcept {
-  std::uint64_t key;
-  std::memcpy(&key, &psi, sizeof key);
-  // A racetrack has two headings (psi0 and psi0 + pi), one slot each.
-  Heading& h = heading_[heading_[0].valid && heading_[0].psi_bits != key ? 1 : 0];
-  if (!h.valid || h.psi_bits != key) {
-    h.dir = Vec3(std::cos(psi), std::sin(psi), 0.0);
-    h.R_W_TB = rotation_W_from_euler(psi, 0.0, 0.0);
-    h.psi_bits = key;
-    h.valid = true;
-  }
-  return h;
-}
-
-TankerState TankerPath::straight(const Vec3& p0, double psi, double tau) const noexcept {
+TankerState TankerPath::straight(const Vec3& p0, int leg, double tau) const noexcept {
   const double V = params_.speed_mps;
   TankerState s;
-  const Heading& h = heading(psi);
+  const Leg& h = legs_[leg];
   const Vec3& dir = h.dir;
   s.p_W_m = p0 + V * tau * dir;
   s.v_W_mps = V * dir;
@@ -95,26 +86,10 @@ TankerState TankerPath::turn(const Vec3& p0, double psi0, double tau) const noex
 }
 
 TankerState TankerPath::state(double t_s) const noexcept {
-  std::uint64_t key;
-  std::memcpy(&key, &t_s, sizeof key);  // bit for bit: -0 is not +0
-  for (const Memo& m : memo_) {
-    if (m.valid && m.t_bits == key) {
-      return m.state;
-    }
-  }
-  Memo& m = memo_[memo_next_];
-  memo_next_ = 1 - memo_next_;
-  m.state = evaluate(t_s);
-  m.t_bits = key;
-  m.valid = true;
-  return m.state;
-}
-
-TankerState TankerPath::evaluate(double t_s) const noexcept {
   const TankerPathParams& p = params_;
   switch (p.kind) {
     case TankerPathKind::kStraight:
-      return straight(p.p_W_start_m, p.heading_rad, t_s);
+      return straight(p.p_W_start_m, 0, t_s);
     case TankerPathKind::kTurn:
       return turn(p.p_W_start_m, p.heading_rad, t_s);
     case TankerPathKind::kRacetrack:
@@ -138,11 +113,11 @@ TankerState TankerPath::evaluate(double t_s) const noexcept {
   const Vec3 a1 = a0 + V * t_straight_ * along;  // end of straight A
   const Vec3 b0 = a1 + 2.0 * R * side;           // start of straight B
   const Vec3 b1 = a0 + 2.0 * R * side;           // end of straight B
-  if (tau < t_straight_) return straight(a0, psi0, tau);
+  if (tau < t_straight_) return straight(a0, 0, tau);
   tau -= t_straight_;
   if (tau < t_half_turn_) return turn(a1, psi0, tau);
   tau -= t_half_turn_;
-  if (tau < t_straight_) return straight(b0, psi0 + units::kPi, tau);
+  if (tau < t_straight_) return straight(b0, 1, tau);
   tau -= t_straight_;
   return turn(b1, psi0 + units::kPi, tau);
 }

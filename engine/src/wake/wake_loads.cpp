@@ -112,7 +112,7 @@ WakeAction::WakeAction(const WakeField& field, const WakeSampler& sampler, const
 }
 
 void WakeAction::apply(const SubstepContext& ctx) {
-  last_ = sampler_.sample(field_, tanker_at_(ctx.t_s), ownship_.state_ref());
+  last_ = sampler_.sample(field_, tanker_at_(ctx.t_s), ownship_.state());
   airflow_->v_OB_wake_mps = last_.v_OB_wake_mps;
   airflow_->w_OB_wake_radps = last_.w_OB_wake_radps;
 }

@@ -1,6 +1,7 @@
 // Tests of aar/boom/host/analytical_boom_action.hpp: the moment the ownship really gets is the
 // model's (paper or exact), the force goes through the CG, events carry time and cause.
 #include "aar/boom/host/analytical_boom_action.hpp"
+#include "aar/dynamics/body_state_reader.hpp"
 
 #include <gtest/gtest.h>
 
@@ -31,8 +32,10 @@ Kick one_substep(MomentModel model) {
   World world({1.0 / 240.0, 0.0});
   RigidBody& body =
       world.add_body(std::make_unique<RigidBody>(aar::test::e7a_reference_mass(), s0));
-  AnalyticalBoomAction boom(
-      &body, [] { return aar::TankerState{}; }, spec, nullptr);
+  aar::BodyStateReader boom_state(&body);
+  const aar::TankerState boom_tanker{};
+  AnalyticalBoomAction boom(&body, &boom_state.state, &boom_tanker, spec, nullptr);
+  world.add_action(&boom_state);
   world.add_action(&boom);
   world.step_substeps(1);
   return {body.w_OB(), body.v_W(), boom.last()};
@@ -70,8 +73,10 @@ TEST(AnalyticalBoomAction, EventsCarryTimeAndCause) {
   RigidBody& body =
       world.add_body(std::make_unique<RigidBody>(aar::test::e7a_reference_mass(), s0));
   EventLog events;
-  AnalyticalBoomAction boom(
-      &body, [] { return aar::TankerState{}; }, spec, &events);
+  aar::BodyStateReader boom_state(&body);
+  const aar::TankerState boom_tanker{};
+  AnalyticalBoomAction boom(&body, &boom_state.state, &boom_tanker, spec, &events);
+  world.add_action(&boom_state);
   world.add_action(&boom);
   world.step(1.5);
   ASSERT_EQ(events.events().size(), 3u);

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "aar/boom/host/analytical_boom_action.hpp"
+#include "aar/dynamics/body_state_reader.hpp"
 #include "aar/dynamics/constant_load.hpp"
 #include "aar/dynamics/world.hpp"
 #include "support/boom_fixtures.hpp"
@@ -52,8 +53,10 @@ Measured run_surge(double K_x, double B_x, double duration_s) {
   ConstantLoadParams hold;
   hold.F_OB_N = K_x * x_eq * R_TB_TP(g).col(0);
   ConstantLoad hold_load(&body, hold);
-  AnalyticalBoomAction boom(
-      &body, [] { return aar::TankerState{}; }, spec, nullptr);
+  aar::BodyStateReader boom_state(&body);
+  const aar::TankerState boom_tanker{};
+  AnalyticalBoomAction boom(&body, &boom_state.state, &boom_tanker, spec, nullptr);
+  world.add_action(&boom_state);
   world.add_action(&hold_load);
   world.add_action(&boom);
 

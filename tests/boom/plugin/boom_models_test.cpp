@@ -12,6 +12,7 @@
 #include "aar/io/input_error.hpp"
 #include "aar/sim/plugin_loader.hpp"
 #include "aar/tanker/tanker_path.hpp"
+#include "support/step_inputs_filler.hpp"
 #include "support/test_support.hpp"
 
 namespace aar {
@@ -63,6 +64,7 @@ struct Host {
   std::unique_ptr<HoldAndExcite> hold;
   const PluginLibrary lib = PluginLibrary::load("boom");
   std::unique_ptr<PluginModel> model;
+  std::unique_ptr<test::StepInputsFiller> filler;
   std::unique_ptr<PluginInstance> plugin;
 
   explicit Host(SolverKind solver, const Vec3& uarrsi_offset_TB = Vec3::Zero())
@@ -76,6 +78,7 @@ struct Host {
   }
   ~Host() {
     plugin.reset();
+    if (filler) world.remove_action(filler.get());
     if (hold) world.remove_action(hold.get());
   }
   void add_hold(bool excite, double scale = 1.0) {
@@ -90,8 +93,9 @@ struct Host {
     setup.has_tanker_path = with_path;
     setup.loads_enabled = loads_enabled;
     model = lib.load_model(setup);
-    PluginContext ctx{world,   *ownship, [this, p] { return p->state(world.time_s()); },
-                      outputs, events,   with_path ? p : nullptr};
+    filler = std::make_unique<test::StepInputsFiller>(ownship, p);
+    world.add_action(filler.get());
+    PluginContext ctx{world, *ownship, filler->inputs, outputs, events, with_path ? p : nullptr};
     plugin = model->instantiate(ctx);
   }
   void substeps(int n) {

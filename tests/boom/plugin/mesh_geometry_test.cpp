@@ -11,6 +11,7 @@
 #include "aar/assets/mesh_asset.hpp"
 #include "aar/boom/model/boom_pose.hpp"
 #include "aar/sim/plugin_loader.hpp"
+#include "support/step_inputs_filler.hpp"
 #include "support/test_support.hpp"
 
 namespace aar {
@@ -30,6 +31,7 @@ struct LatchedBoom {
   EventLog events;
   RigidBody* ownship = nullptr;
   std::unique_ptr<PluginModel> model;
+  std::unique_ptr<test::StepInputsFiller> filler;
   std::unique_ptr<PluginInstance> plugin;
 
   LatchedBoom(const PluginLibrary& lib, const std::string& section_yaml, const Vec3& p_OB_uarrsi,
@@ -43,7 +45,9 @@ struct LatchedBoom {
     setup.p_OB_uarrsi_m = p_OB_uarrsi;
     setup.uarrsi_source = uarrsi_source;
     model = lib.load_model(setup);
-    PluginContext ctx{world, *ownship, [] { return TankerState{}; }, outputs, events};
+    filler = std::make_unique<test::StepInputsFiller>(ownship, nullptr);
+    world.add_action(filler.get());
+    PluginContext ctx{world, *ownship, filler->inputs, outputs, events};
     plugin = model->instantiate(ctx);
     world.step_substeps(1);
     outputs.sample();

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "aar/io/input_error.hpp"
+#include "support/step_inputs_filler.hpp"
 #include "support/test_support.hpp"
 
 namespace aar {
@@ -30,8 +31,11 @@ struct Host {
     ownship = &world.add_body(std::make_unique<RigidBody>(test::e7a_reference_mass(), s));
   }
   PluginContext context() {
-    return PluginContext{world, *ownship, [] { return TankerState{}; }, outputs, events};
+    filler = std::make_unique<test::StepInputsFiller>(ownship, nullptr);
+    world.add_action(filler.get());
+    return PluginContext{world, *ownship, filler->inputs, outputs, events};
   }
+  std::unique_ptr<test::StepInputsFiller> filler;
 };
 
 TEST(PluginLoad, LoadsTheBoomAndRunsIt) {

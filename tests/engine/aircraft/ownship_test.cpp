@@ -21,19 +21,6 @@ constexpr double kAirspeedHold_mps = 0.1;
 // Time to 63 % of a thrust step within 2 % of the time constant (acceptance).
 constexpr double kLagTimeRel = 0.02;
 
-TEST(Ownship, ActionsRunInTheDocumentedOrder) {
-  test::SimOwnship sim(test::e7a(), test::default_condition());
-  struct Wake final : Action {
-    void apply(const SubstepContext&) override {}
-    std::string_view name() const override { return "wake"; }
-  } wake;
-  std::string names;
-  for (Action* a : sim.actions->in_order(&wake)) {
-    names += std::string(a->name()) + " ";
-  }
-  EXPECT_EQ(names, "controls atmosphere wake aero engines ground_effect ");
-}
-
 TEST(Ownship, HandsOffTrimmedFlightHoldsAltitudeAndSpeedFor60s) {
   test::SimOwnship sim(test::e7a(), test::default_condition());
   const double h0 = -sim.body->p_W().z(), V0 = sim.tas();
@@ -102,26 +89,15 @@ TEST(Ownship, AeroRangeExcursionIsAnEvent) {
       << sim.events.events()[0].details;
 }
 
-TEST(Ownship, TheAeroSeesTheWakeFilledBetweenAtmosphereAndAero) {
-  // A stand-in wake module: a uniform 4 m/s downwash (OB z) written after the atmosphere.
+TEST(Ownship, TheAeroSeesTheInducedAirOnTopOfTheAtmosphere) {
+  // A stand-in wake: a uniform 4 m/s downwash (W z) as induced air, in OB.
   test::SimOwnship sim(test::e7a(), test::default_condition());
-  struct Downwash final : Action {
-    Ownship* own = nullptr;
-    void apply(const SubstepContext&) override {
-      own->airflow().v_OB_wake_mps = own->body().R_W_OB().transpose() * Vec3(0, 0, 4.0);
-    }
-    std::string_view name() const override { return "wake"; }
-  } wake;
-  wake.own = sim.own.get();
-  for (Action* a : sim.actions->in_order()) {
-    sim.world.remove_action(a);
-  }
-  sim.actions->add_to(sim.world, &wake);
+  sim.wake.v_OB_mps = sim.body->R_W_OB().transpose() * Vec3(0, 0, 4.0);
   sim.world.step_substeps(1);
   // The relative wind tilts down by atan(4 / V): alpha drops by that angle (to rounding).
   EXPECT_NEAR(sim.own->last_air().alpha_rad, sim.trim.alpha_rad - std::atan(4.0 / sim.trim.tas_mps),
               1e-9);
-  // The atmosphere step left the wake's field alone.
+  // The atmosphere left the induced air alone.
   EXPECT_EQ(sim.own->airflow().v_OB_wake_mps.norm(), 4.0);
 }
 
@@ -129,7 +105,7 @@ TEST(Ownship, EachContributorCanBeSwitchedOff) {
   // Without the aero action the trimmed aircraft feels only gravity and thrust: over one substep
   // the vertical velocity changes by (g - T sin(theta) / m) dt (thrust along body x, pitched up).
   test::SimOwnship sim(test::e7a(), test::default_condition());
-  sim.world.remove_action(&sim.actions->aero);
+  sim.own->forces.aero = false;
   const Vec3 v0 = sim.body->v_W();
   sim.world.step_substeps(1);
   const double T = sim.trim.thrust_N[0] + sim.trim.thrust_N[1], dt = sim.world.fixed_dt_s();
@@ -140,7 +116,7 @@ TEST(Ownship, EachContributorCanBeSwitchedOff) {
 }
 
 TEST(Ownship, TheActionsApplyExactlyThePureTotalLoads) {
-  // The architecture's promise: what the actions put on the body in a substep is ownship_loads()
+  // The architecture's promise: what the step puts on the body in a substep is ownship_loads()
   // of the substep's starting state (plus the World's gravity). Checked off trim, low over the
   // ground (ground effect on), with rates, sideslip, wind and control deflections.
   TrimSpec spec = test::default_condition();
@@ -162,7 +138,7 @@ TEST(Ownship, TheActionsApplyExactlyThePureTotalLoads) {
     Vec3 F_W, M_OB;
     void apply(const SubstepContext&) override {
       if (before) {
-        *snapshot = own->inputs();  // after controls and atmosphere, before any force
+        *snapshot = own->inputs();  // the state and the spool at the substep's start
       } else {
         F_W = own->body().F_W_total();
         M_OB = own->body().M_OB_total();
@@ -175,12 +151,14 @@ TEST(Ownship, TheActionsApplyExactlyThePureTotalLoads) {
   before.own = after.own = sim.own.get();
   before.snapshot = &in;
   after.before = false;
-  for (Action* a : sim.actions->in_order()) {
-    sim.world.remove_action(a);
-  }
-  sim.actions->add_to(sim.world, &before);  // the probe sits where the wake would
+  sim.world.remove_action(sim.action.get());
+  sim.world.add_action(&before);
+  sim.world.add_action(sim.action.get());
   sim.world.add_action(&after);
   sim.world.step_substeps(1);
+  // What the step made of them: the controls in force and the air it flew through.
+  in.controls = sim.own->controls();
+  in.airflow = sim.own->airflow();
   in.alpha_dot_radps = sim.own->alpha_dot_radps();  // the aero action's backward difference
   const OwnshipLoads L = ownship_loads(sim.params, in);
   EXPECT_GT(L.ground.F_OB_N.norm(), 1e3);  // ground effect is really in play
@@ -189,73 +167,6 @@ TEST(Ownship, TheActionsApplyExactlyThePureTotalLoads) {
   // Rounding of the W/OB and principal-frame rotations on ~1e6 N loads.
   EXPECT_NEAR((after.F_W - F_W_expected).norm(), 0.0, 1e-6);
   EXPECT_NEAR((after.M_OB - L.M_OB_Nm).norm(), 0.0, 1e-5);
-}
-
-TEST(Ownship, WorkSharedBetweenTheActionsFollowsAnInputChangedInBetween) {
-  // The ground effect reuses the aero action's free-air CL only for identical inputs: an action
-  // between them that changes the airflow, the body's state or the controls (or an aero switched
-  // off) must be seen. A reuse keyed on the substep alone would apply the stale lift here.
-  TrimSpec spec = test::default_condition();
-  spec.altitude_m = 10.0;
-  spec.cas_mps = 100.0;
-  enum class Meddle { kAirflow, kBodyState, kControls };
-  for (const Meddle what : {Meddle::kAirflow, Meddle::kBodyState, Meddle::kControls}) {
-    for (const bool aero_on : {true, false}) {
-      test::SimOwnship sim(test::e7a(), spec);
-      struct Meddler final : Action {
-        Ownship* own = nullptr;
-        Meddle what = Meddle::kAirflow;
-        OwnshipInputs seen, unmeddled;
-        void apply(const SubstepContext&) override {
-          unmeddled = own->inputs();
-          switch (what) {
-            case Meddle::kAirflow:  // a downdraft: less alpha, less CL
-              own->airflow().v_OB_wake_mps += Vec3(0.0, 0.0, 6.0);
-              break;
-            case Meddle::kBodyState: {  // pitched up 2 deg: more alpha, more CL
-              RigidBodyState st = own->body().state();
-              st.R_W_OB = st.R_W_OB * rotation_W_from_euler(0.0, 0.035, 0.0);
-              own->body().set_state(st);
-              break;
-            }
-            case Meddle::kControls: {  // more elevator: a different CL
-              OwnshipControls c = own->controls();
-              c.elevator_rad += 0.1;
-              own->set_controls(c);
-              break;
-            }
-          }
-          seen = own->inputs();
-        }
-        std::string_view name() const override { return "meddler"; }
-      } meddler;
-      meddler.own = sim.own.get();
-      meddler.what = what;
-      for (Action* a : sim.actions->in_order()) {
-        sim.world.remove_action(a);
-      }
-      sim.world.add_action(&sim.actions->controls);
-      sim.world.add_action(&sim.actions->atmosphere);
-      if (aero_on) {
-        sim.world.add_action(&sim.actions->aero);
-      }
-      sim.world.add_action(&sim.actions->engines);
-      sim.world.add_action(&meddler);
-      sim.world.add_action(&sim.actions->ground_effect);
-      sim.world.step_substeps(2);
-      // The alpha-dot the aero action worked out is what the ground effect's aero state uses.
-      meddler.unmeddled.alpha_dot_radps = meddler.seen.alpha_dot_radps;
-      GroundEffectState expected, unmeddled;
-      ground_effect_loads(sim.params, meddler.seen, &expected);
-      ground_effect_loads(sim.params, meddler.unmeddled, &unmeddled);
-      const std::string where = "meddling with " + std::to_string(static_cast<int>(what)) +
-                                ", aero on: " + std::to_string(aero_on);
-      EXPECT_NE(expected.dCL, 0.0) << where;
-      EXPECT_NE(expected.dCL, unmeddled.dCL) << where;
-      EXPECT_EQ(sim.own->last_ground_effect().dCL, expected.dCL) << where;
-      EXPECT_EQ(sim.own->last_ground_effect().dCD, expected.dCD) << where;
-    }
-  }
 }
 
 TEST(Ownship, GroundEffectIsInertAtAltitude) {

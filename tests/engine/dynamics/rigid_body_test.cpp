@@ -284,54 +284,6 @@ TEST(RigidBody, StateRoundTripsThroughPrincipalAxes) {
   EXPECT_LT((b.v_OB() - s.R_W_OB.transpose() * s.v_W_mps).norm(), 1e-12);
 }
 
-// state() is reused while the Bullet state it is a function of is unchanged bit for bit: a write
-// to any one of its 18 words (and the sign of a zero) must be seen, whoever writes it, and must
-// change state_generation(), on which the ownship's memos rely.
-TEST(RigidBody, StateReadOutSeesEveryWriteToTheBulletBody) {
-  World world({kH, kG});
-  const RigidBodyState s = moving_state(0.0);  // an exact zero, whose sign a write may flip
-  RigidBody& b = world.add_body(std::make_unique<RigidBody>(test::e7a_reference_mass(), s));
-  btRigidBody& bt = b.bullet();
-  // The generation changes with every write seen, and not on a read without one.
-  std::uint64_t generation = b.state_generation();
-  auto expect_fresh = [&b, &generation](const char* what) {
-    SCOPED_TRACE(what);
-    const RigidBodyState& r = b.state_ref();
-    EXPECT_NE(b.state_generation(), generation);
-    generation = b.state_generation();
-    b.state_ref();
-    EXPECT_EQ(b.state_generation(), generation);
-    for (int i = 0; i < 3; ++i) {
-      EXPECT_EQ(bits_of(r.p_W_m[i]), bits_of(b.p_W()[i]));
-      EXPECT_EQ(bits_of(r.v_W_mps[i]), bits_of(b.v_W()[i]));
-      EXPECT_EQ(bits_of(r.w_OB_radps[i]), bits_of(b.w_OB()[i]));
-      for (int j = 0; j < 3; ++j) {
-        EXPECT_EQ(bits_of(r.R_W_OB(i, j)), bits_of(b.R_W_OB()(i, j)));
-      }
-    }
-  };
-  expect_fresh("initial");
-  bt.setLinearVelocity(btVector3(200, -0.0, -1));  // only the sign of a zero
-  EXPECT_TRUE(std::signbit(b.state().v_W_mps.y()));
-  expect_fresh("linear velocity");
-  bt.setAngularVelocity(bt.getAngularVelocity() + btVector3(0, 0, 1e-9));
-  expect_fresh("angular velocity");
-  bt.getWorldTransform().getOrigin().setY(2.5);
-  EXPECT_EQ(b.state().p_W_m.y(), 2.5);
-  expect_fresh("origin");
-  btTransform tr = bt.getCenterOfMassTransform();
-  tr.getBasis() = tr.getBasis() * btMatrix3x3(btQuaternion(btVector3(0, 0, 1), 1e-3));
-  bt.setCenterOfMassTransform(tr);
-  expect_fresh("basis");
-  RigidBodyState s2 = s;
-  s2.w_OB_radps.x() = 0.5;
-  b.set_state(s2);
-  EXPECT_NEAR(b.state().w_OB_radps.x(), 0.5, 1e-15);
-  expect_fresh("set_state");
-  world.step(kH);  // Bullet's integration writes the state
-  expect_fresh("after a step");
-}
-
 // apply_wrench_OB(F, M) is apply_force_OB(F) then apply_moment_OB(M), to the bit.
 TEST(RigidBody, WrenchIsTheForceThenTheMoment) {
   World world({kH, kG});

@@ -54,14 +54,14 @@ using Mat6 = Eigen::Matrix<double, 6, 6>;
 // For the negative control it can add a downwash step of step_mps from substep step_at on.
 struct CopyWake : Action {
   const Airflow* from = nullptr;
-  Airflow* to = nullptr;
+  InducedAir* to = nullptr;
   double step_mps = 0.0;
   std::int64_t step_at = 0, n = 0;
   void apply(const SubstepContext&) override {
-    to->v_OB_wake_mps = from->v_OB_wake_mps;
-    to->w_OB_wake_radps = from->w_OB_wake_radps;
+    to->v_OB_mps = from->v_OB_wake_mps;
+    to->w_OB_radps = from->w_OB_wake_radps;
     if (n++ >= step_at) {
-      to->v_OB_wake_mps.z() += step_mps;
+      to->v_OB_mps.z() += step_mps;
     }
   }
   std::string_view name() const override { return "copy_wake"; }
@@ -227,23 +227,24 @@ Approach fly_approach(double step_mps = 0.0, std::int64_t step_at = 0) {
       },
       p.p_OB_uarrsi_m);
   own.pilot = &pilot;
-  OwnshipActions actions(&own);
+  InducedAir induced;
+  OwnshipAction action(&own, &induced);
   CopyWake copy;
   copy.from = &scene.airflow;
-  copy.to = &own.airflow();
+  copy.to = &induced;
   copy.step_mps = step_mps;
   copy.step_at = step_at;
   WakeStepChecker checker(p, own, scene);
-  actions.add_to(scene.world, &copy);
+  scene.world.add_action(&copy);
+  scene.world.add_action(&action);
   scene.world.add_action(&checker);
 
   const auto n =
       static_cast<std::int64_t>(std::lround((T_approach + T_hold) / scene.world.fixed_dt_s()));
   scene.world.step_substeps(n);
   scene.world.remove_action(&checker);
-  for (Action* a : actions.in_order(&copy)) {
-    scene.world.remove_action(a);
-  }
+  scene.world.remove_action(&action);
+  scene.world.remove_action(&copy);
 
   const auto& s = scene.monitor->samples();
   out.substeps = checker.substeps_;

@@ -1,18 +1,16 @@
 #pragma once
 /// @file ownship.hpp
 /// The simulated ownship: owns its controls, its engine spool state and the Airflow it flies
-/// through, points at its aar::RigidBody, and provides one aar::Action per force contributor so
-/// each can be switched off. Every action evaluates the pure functions of
-/// aar/aircraft/ownship_loads.hpp at the state at the start of the substep. Register them in this
-/// fixed order (JSBSim's executive):
+/// through, and points at its aar::RigidBody. One substep of its models is one call,
+/// Ownship::step(ctx, body state, induced air), which runs them in this fixed order (JSBSim's
+/// executive), each a pure function of aar/aircraft/ownship_loads.hpp on the parameters, the
+/// body's state at the start of the substep and what the models before it produced:
 ///
-///   controls -> atmosphere -> [wake] -> aero -> engines -> ground effect -> [boom]
+///   controls -> atmosphere -> wake (the induced air given) -> aero -> engines -> ground effect
 ///
-/// `OwnshipActions::add_to(world, wake)` does exactly that; the wake module (if any) fills
-/// `Ownship::airflow().v_OB_wake_mps / w_OB_wake_radps` after the atmosphere and before the aero.
+/// and returns their loads. The caller applies them (the boom's come after, from its plugin).
+/// OwnshipAction does that on a World for a program without a Simulation.
 
-#include <array>
-#include <cstdint>
 #include <memory>
 #include <vector>
 
@@ -24,7 +22,18 @@
 
 namespace aar {
 
-class World;
+/// The air a wake induces at the ownship, OB (zero in free air): what the aero reads of it.
+struct InducedAir {
+  Vec3 v_OB_mps = Vec3::Zero();    ///< induced air velocity at the CG [m/s]
+  Vec3 w_OB_radps = Vec3::Zero();  ///< the air's equivalent rotation [rad/s]
+};
+
+/// Which of the ownship's force contributors act (the scenario's forces.*).
+struct OwnshipForceSwitches {
+  bool aero = true;
+  bool engines = true;
+  bool ground_effect = true;
+};
 
 class Ownship {
  public:
@@ -46,39 +55,36 @@ class Ownship {
   Vec3 v_W_wind_mps = Vec3::Zero();
   /// Ground altitude below the ownship [m] (ground effect).
   double ground_altitude_m = 0.0;
+  /// The force contributors that act.
+  OwnshipForceSwitches forces;
+
+  /// One substep at time ctx.t_s of length ctx.dt_s, on the body's state `body` at its start and
+  /// the air a wake induces: the controls (base, pilot, schedule, limits), the atmosphere, the
+  /// aero, the engines (whose spool then advances over dt) and the ground effect, in that order.
+  /// Returns their loads, through the CG and about it (OB), for the caller to apply.
+  Wrench step(const SubstepContext& ctx, const RigidBodyState& body, const InducedAir& wake = {});
 
   /// Controls in force this substep (after schedule, pilot and limits).
   const OwnshipControls& controls() const { return controls_; }
   void set_controls(const OwnshipControls& c);
   EngineState& engines() { return engines_; }
   const EngineState& engines() const { return engines_; }
-  Airflow& airflow() { return airflow_; }
+  /// The air the last step flew through (atmosphere and induced air).
   const Airflow& airflow() const { return airflow_; }
   double alpha_dot_radps() const { return alpha_dot_; }
 
   /// The pure-function inputs at the body's current state.
   OwnshipInputs inputs() const;
-  /// Latest diagnostics written by the actions (aero state, thrust, ground effect).
+  /// Latest diagnostics of the last step (aero state, thrust, ground effect).
   const AeroState& last_air() const { return last_air_; }
   const std::vector<double>& last_thrust_N() const { return last_thrust_; }
   const GroundEffectState& last_ground_effect() const { return last_ge_; }
   /// Total loads of the ownship at the current state (all contributors).
   OwnshipLoads loads() const { return ownship_loads(p_, inputs()); }
 
-  // Called by the actions.
-  void update_controls(const SubstepContext& ctx);
-  void update_atmosphere();
-  void apply_aero(const SubstepContext& ctx);
-  void apply_engines(const SubstepContext& ctx);
-  void apply_ground_effect();
-
  private:
-  /// in_ at the body's current state (what inputs() returns, without allocating).
-  const OwnshipInputs& refresh_inputs();
-  /// Sets in_.alpha_dot_radps, counting a change of its bits as a change of the aero inputs.
-  void set_alpha_dot_input(double alpha_dot_radps);
-  /// air_data(in_.body, in_.airflow), worked out once per distinct input.
-  const AeroState& air_now();
+  /// Counts an entry into or out of the aero model's valid alpha/beta range (an event).
+  void note_aero_range(double t_s);
 
   AircraftParams p_;
   RigidBody* body_;
@@ -93,44 +99,20 @@ class Ownship {
   AeroState last_air_;
   std::vector<double> last_thrust_;
   GroundEffectState last_ge_;
-  // Per-substep work shared by the actions (each still switchable on its own): the inputs, their
-  // air data, and the free-air aero state the aero action found (which the ground effect needs).
-  OwnshipInputs in_;
-  bool in_valid_ = false;
-  std::uint64_t in_body_generation_ = 0;  // RigidBody::state_generation() when in_.body was set
-  // Versions of in_'s inputs, counting changes of their bits: of the air data's (body state and
-  // airflow), and of the rest of the aero coefficients' (controls and alpha-dot). A value
-  // derived from in_ is reused only at the versions it was worked out at.
-  std::uint64_t in_air_version_ = 0;
-  std::uint64_t in_aero_version_ = 0;
-  AeroState air_;
-  std::uint64_t air_version_ = ~std::uint64_t{0};  // none yet
-  AeroState free_air_;
-  std::array<std::uint64_t, 2> free_air_versions_ = {~std::uint64_t{0}, ~std::uint64_t{0}};
 };
 
-/// An Action calling one of the Ownship's per-substep steps.
+/// The ownship on its body in a World, for a program without a Simulation (tests, benchmarks, a
+/// host): at the start of each substep, Ownship::step on the body's state and the induced air
+/// `*wake` holds then (free air when null), and the loads applied to the body.
 class OwnshipAction final : public Action {
  public:
-  enum class Kind { kControls, kAtmosphere, kAero, kEngines, kGroundEffect };
-  OwnshipAction(Ownship* o, Kind k) : o_(o), k_(k) {}
+  explicit OwnshipAction(Ownship* o, const InducedAir* wake = nullptr) : o_(o), wake_(wake) {}
   void apply(const SubstepContext& ctx) override;
-  std::string_view name() const override;
+  std::string_view name() const override { return "ownship"; }
 
  private:
   Ownship* o_;
-  Kind k_;
-};
-
-/// The ownship's five actions, created together and registered in the documented order.
-struct OwnshipActions {
-  explicit OwnshipActions(Ownship* o);
-  OwnshipAction controls, atmosphere, aero, engines, ground_effect;
-  bool aero_on = true, engines_on = true, ground_effect_on = true;
-  /// The actions in execution order, with `wake` (if any) between atmosphere and aero.
-  std::vector<Action*> in_order(Action* wake = nullptr);
-  /// Registers in_order(wake) with the world (honouring the *_on switches).
-  void add_to(World& world, Action* wake = nullptr);
+  const InducedAir* wake_;
 };
 
 }  // namespace aar

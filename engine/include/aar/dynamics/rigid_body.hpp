@@ -9,7 +9,6 @@
 #include <BulletCollision/CollisionShapes/btCollisionShape.h>
 #include <BulletDynamics/Dynamics/btRigidBody.h>
 
-#include <cstdint>
 #include <memory>
 
 #include "aar/core/frames.hpp"
@@ -57,19 +56,12 @@ class RigidBody {
   double mass_kg() const { return mp_.mass_kg; }
 
   // --- state read-out -----------------------------------------------------------------------
-  RigidBodyState state() const { return state_ref(); }
-  /// The same as state(), without the copy: valid until the body's next state change or the
-  /// next read-out (whichever comes first).
-  const RigidBodyState& state_ref() const;
-  /// Counts the changes of the state state_ref() returns: the same number means the same bits
-  /// (it changes whenever the Bullet body's pose or velocities changed in any bit since the last
-  /// state_ref(); call state_ref() first). For memos of values derived from the state.
-  std::uint64_t state_generation() const { return state_generation_; }
+  /// The state now, read from the Bullet body (its attitude in OB axes, rates in OB).
+  RigidBodyState state() const;
   Vec3 p_W() const;  ///< CG position [m], W
   Vec3 v_W() const;  ///< CG velocity [m/s], W
-  /// Attitude. The matrix the body keeps for its current pose: the reference changes with the
-  /// body (copy it to keep an attitude).
-  const Mat3& R_W_OB() const;
+  /// Attitude (OB axes in W), from the Bullet body's principal-axes basis.
+  Mat3 R_W_OB() const;
   Euler321 euler() const;  ///< 3-2-1 attitude angles relative to W [rad]
   Vec3 w_OB() const;       ///< body rates [rad/s]
   Vec3 v_OB() const;       ///< CG velocity in OB components [m/s]
@@ -120,20 +112,6 @@ class RigidBody {
   GyroscopicTerm gyro_;
   std::unique_ptr<btCollisionShape> shape_;
   std::unique_ptr<btRigidBody> body_;
-  // R_W_OB() is read some twenty times per substep (every action, the pilot, the boom) while the
-  // attitude changes only in Bullet's integration: the last result, with the bits of the Bullet
-  // basis it was computed from. A hit returns exactly what the product would (same inputs, same
-  // operations), so results do not change; any write to the body's transform is a miss.
-  mutable std::uint64_t R_W_P_key_[9] = {};
-  mutable Mat3 R_W_OB_cached_ = Mat3::Zero();
-  mutable bool R_W_OB_valid_ = false;
-  // state() is read some six times per substep (three ownship actions, the pilot, the wake, the
-  // boom) and changes only when the body does: likewise the last result with the bits of the
-  // Bullet state it is a function of (basis 9, origin 3, linear 3 and angular velocity 3).
-  mutable std::uint64_t state_key_[18] = {};
-  mutable RigidBodyState state_cached_;
-  mutable bool state_valid_ = false;
-  mutable std::uint64_t state_generation_ = 0;
 };
 
 }  // namespace aar

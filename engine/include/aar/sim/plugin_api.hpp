@@ -36,6 +36,7 @@
 #include "aar/io/yaml_reader.hpp"
 #include "aar/output/events.hpp"
 #include "aar/output/timeseries.hpp"
+#include "aar/sim/step_inputs.hpp"
 #include "aar/tanker/tanker_path.hpp"
 #include "aar/tanker/tanker_state.hpp"
 
@@ -60,12 +61,14 @@ struct PluginSetup {
 
 /// What the engine gives a plugin instance when it creates one. Every reference outlives it.
 struct PluginContext {
-  World& world;                               ///< add actions/observers (later bodies, joints)
-  RigidBody& ownship;                         ///< the receiver
-  std::function<TankerState()> tanker_state;  ///< the tanker's state now (valid in any callback)
-  TimeSeries& outputs;                        ///< add output columns
-  EventLog& events;                           ///< log events
-  const TankerPath* tanker_path = nullptr;    ///< the tanker's prescribed path (null: no tanker)
+  World& world;        ///< add actions/observers (later bodies, joints)
+  RigidBody& ownship;  ///< the receiver
+  /// This substep's inputs (time, ownship and tanker states), filled at the start of every
+  /// substep before any plugin action runs: what the plugin's models read.
+  const StepInputs& inputs;
+  TimeSeries& outputs;                      ///< add output columns
+  EventLog& events;                         ///< log events
+  const TankerPath* tanker_path = nullptr;  ///< the tanker's prescribed path (null: no tanker)
   /// The ownship's convex-hull compound (from its mesh) in the axes of its Bullet body (the
   /// principal frame P), null when its aircraft file names no mesh: then there is no boom-strike
   /// detection. The body itself does not collide in the World.

@@ -18,15 +18,15 @@
 #include "aar/scenario/scenario.hpp"
 #include "aar/sim/plugin_api.hpp"
 #include "aar/sim/plugin_loader.hpp"
+#include "aar/sim/step_inputs.hpp"
+#include "aar/wake/wake_loads.hpp"
 
 namespace aar {
 
 class Ownship;
-struct OwnshipActions;
 class TankerPath;
 class WakeField;
 class WakeSampler;
-class WakeAction;
 class HoldPositionPilot;
 class ConstantLoad;
 class MeshCompoundShape;
@@ -76,6 +76,7 @@ class Simulation {
  private:
   class Recorder;
   class EventFirer;
+  class SubstepInputs;
   class WorkloadObserver;
   /// Loads the boom's model from its section (no World yet: it says which solver it needs) and
   /// checks the scenario's parameter changes against what it declares.
@@ -93,9 +94,10 @@ class Simulation {
   std::unique_ptr<TankerPath> tanker_path_;
   std::unique_ptr<WakeField> wake_field_;
   std::unique_ptr<WakeSampler> wake_sampler_;
-  std::unique_ptr<WakeAction> wake_action_;
+  WakeLoads wake_last_;  ///< the wake's loads of the latest substep (its columns)
   std::unique_ptr<Ownship> ownship_;
-  std::unique_ptr<OwnshipActions> ownship_actions_;
+  std::unique_ptr<SubstepInputs> substep_inputs_;
+  StepInputs inputs_;  ///< the substep's inputs, filled by substep_inputs_
   std::unique_ptr<HoldPositionPilot> pilot_;
   std::unique_ptr<WorkloadObserver> workload_;
   std::unique_ptr<EventFirer> firer_;
@@ -114,9 +116,6 @@ class Simulation {
     Euler321 euler;
     Vec3 dp_TB_uarrsi_m = Vec3::Zero(), tanker_p_W_m = Vec3::Zero();
     Euler321 tanker_euler;
-    // The tanker attitude tanker_euler was worked out from (its angles change only in turns).
-    Mat3 tanker_R_W_TB = Mat3::Zero();
-    bool tanker_euler_valid = false;
     bool held = false;  // hold_state_columns: the next row keeps these state values
   };
   void read_state_columns();

@@ -60,38 +60,22 @@ class TankerPath {
   double period_s() const { return 2.0 * (t_straight_ + t_half_turn_); }
 
  private:
-  /// State on a straight starting at p0 with heading psi, after tau seconds.
-  TankerState straight(const Vec3& p0, double psi, double tau) const noexcept;
+  /// State on a straight starting at p0 on leg 0 (heading psi0) or 1 (psi0 + pi), after tau
+  /// seconds.
+  TankerState straight(const Vec3& p0, int leg, double tau) const noexcept;
   /// State on a turn entered at p0 with heading psi0, after tau seconds.
   TankerState turn(const Vec3& p0, double psi0, double tau) const noexcept;
-
-  TankerState evaluate(double t_s) const noexcept;
 
   TankerPathParams params_;
   double omega_ = 0.0;
   double t_straight_ = 0.0;
   double t_half_turn_ = 0.0;
-  // state(t) is asked for the same few times within a substep (wake, boom, pilot, recording,
-  // each at t, the constraint boom also at t + h): the last two results, keyed on the bits of t.
-  // A hit is exactly what evaluate(t) returns, so results do not change.
-  struct Memo {
-    std::uint64_t t_bits = 0;
-    bool valid = false;
-    TankerState state;
-  };
-  mutable Memo memo_[2];
-  mutable int memo_next_ = 0;
-  // On a straight the heading is constant, so its direction and attitude are too: worked out once
-  // per heading (keyed on the bits of psi) instead of with four sincos calls every substep. The
-  // same functions of the same psi, so the same bits.
-  struct Heading {
-    std::uint64_t psi_bits = 0;
-    bool valid = false;
+  /// The straights' direction of flight and attitude, for heading psi0 and psi0 + pi.
+  struct Leg {
     Vec3 dir = Vec3::Zero();
     Mat3 R_W_TB = Mat3::Identity();
   };
-  mutable Heading heading_[2];
-  const Heading& heading(double psi) const noexcept;
+  Leg legs_[2];
 };
 
 }  // namespace aar

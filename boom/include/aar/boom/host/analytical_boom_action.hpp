@@ -6,7 +6,6 @@
 /// M_OB about it, so that the moment the ownship gets is exactly the model's (paper or exact), not
 /// r x F by default.
 
-#include <functional>
 #include <vector>
 
 #include "aar/boom/host/boom_yaml.hpp"
@@ -22,13 +21,15 @@ namespace aar::boom {
 
 class AnalyticalBoomAction final : public aar::Action {
  public:
-  /// `events` may be null. Starts latched at t_start_s if spec.initial says so.
+  /// `ownship_now` and `tanker_now` are the states at the start of each substep (the host's
+  /// StepInputs, filled before this action runs); loads go to `ownship`. `events` may be null.
+  /// Starts latched at t_start_s if spec.initial says so.
   /// spec.model kNone: the latch logic and coordinates run, the loads are zero (in last() and the
   /// columns) and nothing is applied. apply_loads false (the scenario's forces.boom off): the
   /// loads are computed and recorded but not applied to the ownship.
-  AnalyticalBoomAction(aar::RigidBody* ownship, std::function<aar::TankerState()> tanker,
-                       const BoomSpec& spec, aar::EventLog* events, double t_start_s = 0.0,
-                       bool apply_loads = true);
+  AnalyticalBoomAction(aar::RigidBody* ownship, const aar::RigidBodyState* ownship_now,
+                       const aar::TankerState* tanker_now, const BoomSpec& spec,
+                       aar::EventLog* events, double t_start_s = 0.0, bool apply_loads = true);
 
   void apply(const aar::SubstepContext& ctx) override;
   std::string_view name() const override { return "boom"; }
@@ -54,7 +55,8 @@ class AnalyticalBoomAction final : public aar::Action {
 
  private:
   aar::RigidBody* ownship_;
-  std::function<aar::TankerState()> tanker_;
+  const aar::RigidBodyState* ownship_now_;
+  const aar::TankerState* tanker_now_;
   AnalyticalBoom model_;
   LatchDriver driver_;
   bool loads_model_ = true;  ///< false for BoomModel::kNone
