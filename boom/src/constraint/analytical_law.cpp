@@ -32,6 +32,13 @@ BoomCoordinates analytical_coordinates(const BoomGeometry& g, const GeometryRota
   return coordinates_from_nozzle(g, rot, R_TP_TB * p_TB, R_TP_TB * v_TB);
 }
 
+AnalyticalPose analytical_pose(const BoomGeometry& g, const GeometryRotations& rot,
+                               const JointState& s) noexcept {
+  AnalyticalPose p;
+  p.q_a = analytical_coordinates(g, rot, s, &p.J_TB);
+  return p;
+}
+
 JointState constraint_joint_state(const BoomGeometry& g, const BoomCoordinates& q) noexcept {
   const Mat3 R = R_TB_TP(g);
   const Vec3 p_TB = g.p_TB_pivot_m + R * p_TP_nozzle(g, q.theta_rad, q.psi_rad, q.x_m);

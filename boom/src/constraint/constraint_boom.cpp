@@ -221,29 +221,6 @@ Vec3 ConstraintBoom::p_W_nozzle() const {
 }
 
 Vec3 ConstraintBoom::v_W_nozzle() const {
-  std::array<double, 19> key;
-  std::size_t k = 0;
-  auto put_bt = [&](const btVector3& v) {
-    for (int i = 0; i < 3; ++i) key[k++] = v[i];
-  };
-  const btTransform& tel = telescope_->getCenterOfMassTransform();
-  for (int r = 0; r < 3; ++r) {
-    put_bt(tel.getBasis()[r]);
-  }
-  put_bt(tel.getOrigin());
-  put_bt(telescope_->getLinearVelocity());
-  put_bt(telescope_->getAngularVelocity());
-  key[k++] = world_.fixed_dt_s();
-  if (!nozzle_memo_.valid ||
-      std::memcmp(key.data(), nozzle_memo_.key.data(), sizeof(double) * key.size()) != 0) {
-    nozzle_memo_.key = key;
-    nozzle_memo_.value = compute_v_W_nozzle();
-    nozzle_memo_.valid = true;
-  }
-  return nozzle_memo_.value;
-}
-
-Vec3 ConstraintBoom::compute_v_W_nozzle() const {
   const Vec3 r = p_W_nozzle() - to_eigen(telescope_->getCenterOfMassPosition());
   return chord_velocity(to_eigen(telescope_->getLinearVelocity()),
                         to_eigen(telescope_->getAngularVelocity()), r, world_.fixed_dt_s());
@@ -254,38 +231,6 @@ JointState ConstraintBoom::joint_state() const {
 }
 
 JointState ConstraintBoom::joint_state_in(const TankerFrame& tf) const {
-  std::array<double, 48> key;
-  std::size_t k = 0;
-  auto put = [&](const double* v, std::size_t n) {
-    for (std::size_t i = 0; i < n; ++i) key[k++] = v[i];
-  };
-  auto put_bt = [&](const btVector3& v) {
-    for (int i = 0; i < 3; ++i) key[k++] = v[i];
-  };
-  put(tf.R_W_TB.data(), 9);
-  put(tf.p_W.data(), 3);
-  put(tf.v_W.data(), 3);
-  put(tf.w_W.data(), 3);
-  const btTransform& tube = tube_->getCenterOfMassTransform();
-  const btTransform& tel = telescope_->getCenterOfMassTransform();
-  for (int r = 0; r < 3; ++r) {
-    put_bt(tube.getBasis()[r]);
-    put_bt(tel.getBasis()[r]);
-  }
-  put_bt(tube_->getAngularVelocity());
-  put_bt(tel.getOrigin());
-  put_bt(telescope_->getLinearVelocity());
-  put_bt(telescope_->getAngularVelocity());
-  if (!joint_memo_.valid ||
-      std::memcmp(key.data(), joint_memo_.key.data(), sizeof(double) * key.size()) != 0) {
-    joint_memo_.key = key;
-    joint_memo_.value = compute_joint_state_in(tf);
-    joint_memo_.valid = true;
-  }
-  return joint_memo_.value;
-}
-
-JointState ConstraintBoom::compute_joint_state_in(const TankerFrame& tf) const {
   const auto& [R_W_TB, p_T, v_T, w_T] = tf;
   const Mat3 R_W_BM = to_eigen_matrix(tube_->getCenterOfMassTransform().getBasis());
   const Vec3 p_noz = p_W_nozzle();
@@ -369,7 +314,14 @@ void ConstraintBoom::apply(const SubstepContext& ctx) {
   //    the previous substep, the interval over which the boom bodies' velocities were solved, so
   //    they are consistent (zero for a boom fixed in a turning tanker).
   set_tanker_pose(ts);
-  const JointState s = joint_state_in({ts.R_W_TB, ts.p_W_m, v_W_tanker_last_, w_W_tanker_last_});
+  const TankerFrame tf{ts.R_W_TB, ts.p_W_m, v_W_tanker_last_, w_W_tanker_last_};
+  JointState s = joint_state_in(tf);
+  if (start_callback_) {
+    const bool was_latched = latched();
+    start_callback_(t, s);
+    // A latch placed the boom bodies at the UARRSI: the law sees them there.
+    if (latched() && !was_latched) s = joint_state_in(tf);
+  }
   // 2. Velocities for the coming substep.
   set_tanker_velocity_over(ts, ts_next, h);
 

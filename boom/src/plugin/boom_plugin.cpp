@@ -26,19 +26,16 @@
 
 #include "aar/boom/constraint/analytical_law.hpp"
 #include "aar/boom/constraint/constraint_boom.hpp"
-#include "aar/boom/constraint/coordinates_memo.hpp"
 #include "aar/boom/host/analytical_boom_action.hpp"
 #include "aar/boom/host/boom_collision.hpp"
 #include "aar/boom/host/boom_yaml.hpp"
 #include "aar/boom/host/latch_driver.hpp"
 #include "aar/core/units.hpp"
 #include "aar/dynamics/bullet_conversions.hpp"
-#include "aar/dynamics/same_bits.hpp"
 #include "aar/sim/plugin_api.hpp"
 
 namespace {
 
-using aar::same_bits;
 using aar::Vec3;
 using aar::boom::BoomModel;
 using aar::boom::BoomParams;
@@ -86,18 +83,6 @@ struct ConstraintRecord {
   double M_rmp = 0.0;
   double drift_m = 0.0;
   LatchPhase phase = LatchPhase::kFree;
-};
-
-// same_bits compares joint states.
-static_assert(sizeof(aar::boom::JointState) == 6 * sizeof(double), "JointState has no padding");
-
-/// What the law computed in this substep's pre-tick: the shadow of the same substep evaluates the
-/// analytical model on the same state with the same ramp, so it reuses the exact nozzle force.
-struct LawMemo {
-  aar::boom::JointState s;
-  double F_rmp = 0.0;
-  Vec3 F_TB_exact = Vec3::Zero();
-  bool valid = false;
 };
 
 /// What the host knows of the geometry (the boom section must agree with it).
@@ -229,7 +214,6 @@ class BoomPlugin final : public aar::PluginInstance, public aar::StepObserver {
     world_.remove_observer(this);
     if (collision_action_) world_.remove_action(collision_action_.get());
     if (action_) world_.remove_action(action_.get());
-    if (latch_action_) world_.remove_action(latch_action_.get());
     // ConstraintBoom unregisters itself and removes its bodies in its destructor.
   }
   bool command(std::string_view command, double t_s) override {
@@ -242,10 +226,7 @@ class BoomPlugin final : public aar::PluginInstance, public aar::StepObserver {
   bool set_parameter(const std::string& key, double value) override {
     if (!set_tuning(&params_, key, value)) return false;
     if (action_) action_->set_params(params_);
-    // The constraint model's law reads params_ at every substep (the memos hold results of the
-    // old ones).
-    coordinates_.clear();
-    law_memo_.valid = false;
+    // The constraint model's law reads params_ at every substep.
     return true;
   }
 
@@ -349,10 +330,6 @@ class BoomPlugin final : public aar::PluginInstance, public aar::StepObserver {
     nominal_ = aar::boom::constraint_joint_state(g, aar::boom::free_coordinates(g));
     constraint_driver_ = std::make_unique<aar::boom::LatchDriver>(spec_.disconnect_at_s, &events_);
     driver_ = constraint_driver_.get();
-    // The latch logic runs at the start of each substep, before the boom's own action (registered
-    // by ConstraintBoom below) applies the law, as the analytical model's does.
-    latch_action_ = std::make_unique<ConstraintLatchAction>(this);
-    world_.add_action(latch_action_.get());
     const aar::TankerPath* path = ctx.tanker_path;
     // ConstraintBoom adds its own kinematic tanker body, moved along the same path (the runner's
     // KinematicTanker, if any, is a separate body; nothing couples the two).
@@ -360,15 +337,17 @@ class BoomPlugin final : public aar::PluginInstance, public aar::StepObserver {
         world_, cp, [path](double t) { return path->state(t); }, ownship_, g.p_OB_uarrsi_m,
         nominal_);
     boom_->set_command(nominal_);
-    boom_->set_law([this](const aar::boom::JointState& s, double t, double /*t_latch*/) {
+    // The latch logic at the start of each substep, on its start state, before the law acts (as
+    // the analytical model's does).
+    boom_->set_start_callback(
+        [this](double t, const aar::boom::JointState& s) { latch_step(t, s); });
+    boom_->set_law([this](const aar::boom::JointState& /*s: start_*/, double t, double) {
       // The state machine's latch time (a scenario that starts latched has its ramp complete).
       const double since = std::max(0.0, t - latch_.t_latched_s);  // called only when latched
-      law_memo_.s = s;
-      law_memo_.F_rmp = aar::boom::ramp(params_.tuning.F_rmpinit, params_.tuning.t_rmp_s, since);
-      law_memo_.valid = true;
-      const aar::boom::AnalyticalPose& pose = coordinates_(params_.geometry, rot_, s);
-      return aar::boom::analytical_joint_loads(params_, rot_, pose.q_a, pose.J_TB, law_memo_.F_rmp,
-                                               &law_memo_.F_TB_exact);
+      law_.F_rmp = aar::boom::ramp(params_.tuning.F_rmpinit, params_.tuning.t_rmp_s, since);
+      law_.ran = true;
+      return aar::boom::analytical_joint_loads(params_, rot_, start_.q_a, start_.J_TB, law_.F_rmp,
+                                               &law_.F_TB_exact);
     });
     boom_->set_substep_callback(
         [this](const aar::boom::ConstraintBoomSubstep& s) { on_constraint_substep(s); });
@@ -401,12 +380,14 @@ class BoomPlugin final : public aar::PluginInstance, public aar::StepObserver {
       r.M_rmp = aar::boom::ramp(params_.tuning.M_rmpinit, params_.tuning.t_rmp_s, since);
       // Loads disabled: no joint, the hold controller follows the UARRSI; the shadow is evaluated
       // on the UARRSI's coordinates (what the latched boom would have).
-      const aar::boom::JointState q = s.latched ? s.joint : boom_->uarrsi_coordinates();
-      const aar::boom::BoomCoordinates& q_a = coordinates_(params_.geometry, rot_, q).q_a;
-      const Vec3 F_TB_exact =
-          law_memo_.valid && same_bits(law_memo_.s, q) && same_bits(law_memo_.F_rmp, r.F_rmp)
-              ? law_memo_.F_TB_exact
-              : aar::boom::analytical_exact_tip_force_TB(params_, rot_, q_a, r.F_rmp);
+      // Latched through the joint: the substep's start pose and the law's own result on it.
+      const aar::boom::BoomCoordinates q_a =
+          s.latched ? start_.q_a
+                    : aar::boom::analytical_coordinates(params_.geometry, rot_,
+                                                        boom_->uarrsi_coordinates());
+      const Vec3 F_TB_exact = s.latched && law_.ran ? law_.F_TB_exact
+                                                    : aar::boom::analytical_exact_tip_force_TB(
+                                                          params_, rot_, q_a, r.F_rmp);
       r.shadow = aar::boom::shadow_loads(params_, rot_, q_a, F_TB_exact, s.R_W_TB,
                                          ownship_.R_W_OB(), r.F_rmp, r.M_rmp);
       r.coordinates = r.shadow.coordinates;
@@ -419,40 +400,52 @@ class BoomPlugin final : public aar::PluginInstance, public aar::StepObserver {
         paper_rms_.add(r.F_OB_boom_N, r.shadow.F_OB_paper_N);
       }
     } else {
-      r.coordinates = coordinates_(params_.geometry, rot_, s.joint).q_a;
+      r.coordinates = start_.q_a;  // of the substep's start state, s.joint
     }
     driver_->count_substep(latch_.phase, dt);
-    law_memo_.valid = false;  // a law result is for its own substep only
   }
 
-  /// The latch state machine at the start of a substep, on the state at that instant (that of
-  /// the end of the previous substep), before the boom's own action applies the law: where
-  /// ConstraintBoom::latch/disconnect may be called, and where the analytical model runs its own.
-  void latch_step(const aar::SubstepContext& ctx) {
-    const aar::boom::LatchDriver::Requests req = driver_->take(ctx.t_s, ctx.dt_s);
+  /// The latch state machine at the start of a substep, on its start state `s` (that of the end
+  /// of the previous substep), before the law acts: where ConstraintBoom::latch/disconnect take
+  /// effect in this very substep, as the analytical model's does. Also works out the start
+  /// state's analytical pose, which the law, the envelope and the record all use.
+  void latch_step(double t_s, const aar::boom::JointState& s) {
+    start_ = analytical_pose(s);
+    law_.ran = false;
+    const aar::boom::LatchDriver::Requests req = driver_->take(t_s, world_.fixed_dt_s());
     const Vec3& p_uarrsi_OB = params_.geometry.p_OB_uarrsi_m;
     const Vec3 d = ownship_.p_W_point(p_uarrsi_OB) - boom_->p_W_nozzle();
     const Vec3 v = ownship_.v_W_point(p_uarrsi_OB) - boom_->v_W_nozzle();
     aar::boom::LatchInputs in;
-    in.t_s = ctx.t_s;
+    in.t_s = t_s;
     const aar::boom::CaptureKinematics c = aar::boom::capture_kinematics(d, v);
     in.nozzle_distance_m = c.distance_m;
     in.closure_rate_mps = c.closure_rate_mps;
     in.relative_speed_mps = c.relative_speed_mps;
-    const aar::boom::BoomCoordinates& q_env =
-        coordinates_(params_.geometry, rot_,
-                     boom_->latched() ? boom_->joint_state() : boom_->uarrsi_coordinates())
-            .q_a;
-    in.elevation_rad = q_env.elevation_rad;
-    in.azimuth_rad = q_env.azimuth_rad;
-    in.length_m = q_env.length_m;
+    // The envelope of the boom as it is when latched through the joint; of the UARRSI's
+    // coordinates otherwise (the state machine reads them only when latched; the event text
+    // shows them).
+    const auto envelope = [&] {
+      const aar::boom::BoomCoordinates q_env =
+          boom_->latched() ? start_.q_a
+                           : aar::boom::analytical_coordinates(params_.geometry, rot_,
+                                                               boom_->uarrsi_coordinates());
+      in.elevation_rad = q_env.elevation_rad;
+      in.azimuth_rad = q_env.azimuth_rad;
+      in.length_m = q_env.length_m;
+    };
+    if (latch_.phase == LatchPhase::kLatched) envelope();
     in.nozzle_load_N = rec_.F_OB_boom_N.norm();  // through the joint in the previous substep
     in.disconnect_command = req.disconnect_command;
     in.boom_strike = req.boom_strike;
     const LatchPhase from = latch_.phase;
     const auto tr = aar::boom::advance_latch(params_.latch, params_.envelope, &latch_, in);
     if (tr) {
-      if (tr->to == LatchPhase::kLatched && loads_enabled_) boom_->latch(ctx.t_s);
+      if (from != LatchPhase::kLatched) envelope();
+      if (tr->to == LatchPhase::kLatched && loads_enabled_) {
+        boom_->latch(t_s);
+        start_ = analytical_pose(boom_->joint_state());  // the law sees the boom at the UARRSI
+      }
       if (tr->to == LatchPhase::kDisconnect && from == LatchPhase::kLatched) {
         boom_->disconnect();
       }
@@ -465,16 +458,9 @@ class BoomPlugin final : public aar::PluginInstance, public aar::StepObserver {
     }
   }
 
-  /// Runs latch_step at the start of every substep.
-  class ConstraintLatchAction final : public aar::Action {
-   public:
-    explicit ConstraintLatchAction(BoomPlugin* p) : p_(p) {}
-    void apply(const aar::SubstepContext& ctx) override { p_->latch_step(ctx); }
-    std::string_view name() const override { return "boom_latch"; }
-
-   private:
-    BoomPlugin* p_;
-  };
+  aar::boom::AnalyticalPose analytical_pose(const aar::boom::JointState& s) const {
+    return aar::boom::analytical_pose(params_.geometry, rot_, s);
+  }
 
   void add_constraint_columns(aar::TimeSeries& ts) const {
     const ConstraintRecord* r = &rec_;
@@ -516,12 +502,15 @@ class BoomPlugin final : public aar::PluginInstance, public aar::StepObserver {
   aar::boom::JointState nominal_;
   aar::boom::LatchState latch_;
   ConstraintRecord rec_;
-  aar::boom::CoordinatesMemo
-      coordinates_;  ///< analytical_coordinates of the constraint boom's states
-  LawMemo law_memo_;
+  aar::boom::AnalyticalPose start_;  ///< of the substep's start state (latch_step)
+  /// What the law worked out in this substep (the shadow of the same state reuses it).
+  struct LawResult {
+    bool ran = false;
+    double F_rmp = 0.0;
+    Vec3 F_TB_exact = Vec3::Zero();
+  } law_;
   std::unique_ptr<aar::boom::LatchDriver> constraint_driver_;  ///< constraint (else action_'s)
   aar::boom::LatchDriver* driver_ = nullptr;                   ///< the model's latch driver
-  std::unique_ptr<ConstraintLatchAction> latch_action_;        ///< constraint
   RmsRel exact_rms_, paper_rms_;
   double max_drift_m_ = 0.0;
 };

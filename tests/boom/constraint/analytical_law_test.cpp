@@ -173,5 +173,49 @@ TEST(AnalyticalLaw, RotationOverloadsGiveBitForBitTheSameNumbers) {
   EXPECT_EQ(a.M_OB_exact_Nm, b.M_OB_exact_Nm);
 }
 
+JointState state(double theta, double psi, double x) {
+  JointState s;
+  s.theta_rad = theta;
+  s.psi_rad = psi;
+  s.x_m = x;
+  s.theta_dot_radps = 0.03;
+  s.psi_dot_radps = -0.05;
+  s.x_dot_mps = 0.4;
+  return s;
+}
+
+BoomGeometry turned_geometry() {
+  BoomGeometry g;
+  g.nominal_azimuth_rad = -9.0 * kDeg;  // the two conventions differ: the mapping is not trivial
+  g.theta_B_rad = -27.0 * kDeg;
+  return g;
+}
+
+// The law from the kept Jacobian gives the loads of the overload that works it out from the state.
+TEST(AnalyticalLaw, LawFromThePosesJacobianIsTheLawFromTheState) {
+  BoomParams p;
+  p.geometry = turned_geometry();
+  p.tuning.K_rtheta_Nm_per_rad = 3e5;
+  p.tuning.K_rpsi_Nm_per_rad = 2e5;
+  p.tuning.K_x_N_per_m = 4e4;
+  const GeometryRotations rot = geometry_rotations(p.geometry);
+  for (const JointState& s : {state(0.08, -0.11, 3.2), state(-0.02, 0.07, 1.0)}) {
+    const AnalyticalPose pose = analytical_pose(p.geometry, rot, s);
+    Vec3 F_kept, F_state;
+    const JointLoads kept = analytical_joint_loads(p, rot, pose.q_a, pose.J_TB, 0.7, &F_kept);
+    const JointLoads from_state = analytical_joint_loads(p, rot, s, pose.q_a, 0.7, &F_state);
+    ASSERT_GT(kept.vec().norm(), 1e3);
+    EXPECT_EQ(kept.vec(), from_state.vec());
+    EXPECT_EQ(kept.vec(), analytical_joint_loads(p, s, 0.7).vec());
+    EXPECT_EQ(F_kept, F_state);
+  }
+  // A Jacobian of another state gives other loads (the pose's must be the state's own).
+  const JointState s = state(0.08, -0.11, 3.2);
+  const AnalyticalPose pose = analytical_pose(p.geometry, rot, s);
+  const Mat3 J_other = analytical_pose(p.geometry, rot, state(-0.02, 0.07, 1.0)).J_TB;
+  EXPECT_NE(analytical_joint_loads(p, rot, pose.q_a, J_other, 0.7).vec(),
+            analytical_joint_loads(p, rot, pose.q_a, pose.J_TB, 0.7).vec());
+}
+
 }  // namespace
 }  // namespace aar::boom

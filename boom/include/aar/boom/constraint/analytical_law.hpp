@@ -37,6 +37,15 @@ BoomCoordinates analytical_coordinates(const BoomGeometry& g, const JointState& 
 BoomCoordinates analytical_coordinates(const BoomGeometry& g, const GeometryRotations& rot,
                                        const JointState& s, Mat3* J_TB = nullptr) noexcept;
 
+/// What analytical_coordinates(g, rot, s, &J_TB) gives for one state: the pose the law, the
+/// envelope and the shadow of a substep all use.
+struct AnalyticalPose {
+  BoomCoordinates q_a;           ///< analytical coordinates and rates of the pose
+  Mat3 J_TB = Mat3::Identity();  ///< nozzle_jacobian_TB(constraint_geometry_of(g), s.q())
+};
+AnalyticalPose analytical_pose(const BoomGeometry& g, const GeometryRotations& rot,
+                               const JointState& s) noexcept;
+
 /// Constraint coordinates and rates of the physical boom pose given in analytical coordinates.
 JointState constraint_joint_state(const BoomGeometry& g, const BoomCoordinates& q) noexcept;
 

@@ -107,8 +107,15 @@ class ConstraintBoom final : public Action, public StepObserver {
   ConstraintBoom(const ConstraintBoom&) = delete;
   ConstraintBoom& operator=(const ConstraintBoom&) = delete;
 
-  /// Replaces the spring-damper law (default: linear_spring_damper with the ramp).
+  /// Replaces the spring-damper law (default: linear_spring_damper with the ramp). It is called
+  /// once per latched substep with the state the start callback was given (or, if the callback
+  /// latched, the state the latch placed the boom in).
   void set_law(JointLoadLaw law) { law_ = std::move(law); }
+  /// Called at the start of every substep with its time and the joint state then, before the law
+  /// or the hold controller acts: the place for latch logic (latch(), disconnect() and
+  /// set_command() take effect in that very substep). Optional.
+  using StartCallback = std::function<void(double t_s, const JointState& s)>;
+  void set_start_callback(StartCallback cb) { start_callback_ = std::move(cb); }
   /// Command for the hold controller (used while not latched).
   void set_command(const JointState& cmd) { command_ = cmd; }
   const JointState& command() const { return command_; }
@@ -116,7 +123,7 @@ class ConstraintBoom final : public Action, public StepObserver {
   /// Moves the boom to the UARRSI (its bodies are set to the UARRSI's coordinates and rates; the
   /// ownship is untouched) and creates the spherical joint there, so the joint starts with zero
   /// position and velocity error (no spike); the ramp starts at t_latch_s. No-op if latched.
-  /// Call it between substeps (e.g. from a substep callback) with the nozzle within the capture
+  /// Call it between substeps or from the start callback, with the nozzle within the capture
   /// radius.
   void latch(double t_latch_s);
   /// Removes the spherical joint; the hold controller takes over at the current coordinates.
@@ -167,7 +174,6 @@ class ConstraintBoom final : public Action, public StepObserver {
   };
   TankerFrame tanker_frame() const;
   JointState joint_state_in(const TankerFrame& tf) const;
-  JointState compute_joint_state_in(const TankerFrame& tf) const;
   void place_boom(const JointState& s, const TankerFrame& tf);
   void set_tanker_pose(const TankerState& ts);
   void set_tanker_velocity_over(const TankerState& a, const TankerState& b, double h_s);
@@ -195,24 +201,7 @@ class ConstraintBoom final : public Action, public StepObserver {
   std::unique_ptr<btJointFeedback> feedback_;
   ConstraintBoomSubstep last_;
   std::function<void(const ConstraintBoomSubstep&)> callback_;
-  /// The last joint state worked out and everything it was worked out from (the tanker frame, the
-  /// boom bodies' poses and velocities): the post-tick asks for the state the next pre-tick asks
-  /// for again. A hit is the same computation on the same bits.
-  struct JointStateMemo {
-    std::array<double, 48> key{};
-    JointState value;
-    bool valid = false;
-  };
-  mutable JointStateMemo joint_memo_;
-  /// v_W_nozzle() and everything it was worked out from (the telescope's pose and velocities, the
-  /// substep): the latch envelope and the joint state both ask for it after a substep.
-  struct NozzleVelocityMemo {
-    std::array<double, 19> key{};
-    Vec3 value = Vec3::Zero();
-    bool valid = false;
-  };
-  mutable NozzleVelocityMemo nozzle_memo_;
-  Vec3 compute_v_W_nozzle() const;
+  StartCallback start_callback_;
 };
 
 }  // namespace aar::boom
