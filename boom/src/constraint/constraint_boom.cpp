@@ -143,13 +143,13 @@ ConstraintBoom::ConstraintBoom(World& world, const ConstraintBoomParams& params,
   bw.addConstraint(telescope_joint_.get(), true);
 
   feedback_ = std::make_unique<btJointFeedback>();
-  world_.add_action(this);
-  world_.add_observer(this);
+  action_registration_ = world_.register_action(this);
+  observer_registration_ = world_.register_observer(this);
 }
 
 ConstraintBoom::~ConstraintBoom() {
-  world_.remove_action(this);
-  world_.remove_observer(this);
+  action_registration_.reset();
+  observer_registration_.reset();
   btDiscreteDynamicsWorld& bw = world_.bullet();
   if (p2p_) {
     bw.removeConstraint(p2p_.get());

@@ -203,19 +203,16 @@ class BoomPlugin final : public aar::PluginInstance, public aar::StepObserver {
       action_ = std::make_unique<aar::boom::AnalyticalBoomAction>(
           &ctx.ownship, &ctx.inputs.ownship, &ctx.inputs.tanker, spec_, &ctx.events,
           world_.time_s(), loads_enabled_);
-      world_.add_action(action_.get());
+      registrations_.push_back(world_.register_action(action_.get()));
       action_->add_columns(ctx.outputs);
       driver_ = &action_->driver();
     }
     build_collision(ctx);
-    world_.add_observer(this);
+    registrations_.push_back(world_.register_observer(this));
   }
-  ~BoomPlugin() override {
-    world_.remove_observer(this);
-    if (collision_action_) world_.remove_action(collision_action_.get());
-    if (action_) world_.remove_action(action_.get());
-    // ConstraintBoom unregisters itself and removes its bodies in its destructor.
-  }
+  // The registrations go first (declared last), then ConstraintBoom unregisters itself and
+  // removes its bodies.
+  ~BoomPlugin() override = default;
   bool command(std::string_view command, double t_s) override {
     (void)t_s;  // takes effect at the next substep, like a scheduled disconnect
     if (command != "disconnect") return false;
@@ -307,7 +304,7 @@ class BoomPlugin final : public aar::PluginInstance, public aar::StepObserver {
       };
     }
     collision_action_ = std::make_unique<BoomCollisionAction>(collision_.get(), std::move(pose));
-    world_.add_action(collision_action_.get());
+    registrations_.push_back(world_.register_action(collision_action_.get()));
   }
 
   void build_constraint(aar::PluginContext& ctx) {
@@ -513,6 +510,9 @@ class BoomPlugin final : public aar::PluginInstance, public aar::StepObserver {
   aar::boom::LatchDriver* driver_ = nullptr;                   ///< the model's latch driver
   RmsRel exact_rms_, paper_rms_;
   double max_drift_m_ = 0.0;
+  /// This instance's actions and observer in the World, removed when it goes (declared last, so
+  /// before what they point to).
+  std::vector<aar::Registration> registrations_;
 };
 
 std::unique_ptr<aar::PluginInstance> BoomPluginModel::instantiate(aar::PluginContext& ctx) const {

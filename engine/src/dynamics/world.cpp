@@ -11,6 +11,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "aar/dynamics/bullet_conversions.hpp"
@@ -101,6 +102,35 @@ void World::add_observer(StepObserver* observer) {
 }
 void World::remove_observer(StepObserver* observer) {
   observers_.erase(std::remove(observers_.begin(), observers_.end(), observer), observers_.end());
+}
+
+Registration& Registration::operator=(Registration&& other) noexcept {
+  if (this != &other) {
+    reset();
+    world_ = std::exchange(other.world_, nullptr);
+    action_ = std::exchange(other.action_, nullptr);
+    observer_ = std::exchange(other.observer_, nullptr);
+  }
+  return *this;
+}
+
+void Registration::reset() noexcept {
+  if (world_ == nullptr) return;
+  if (action_ != nullptr) world_->remove_action(action_);
+  if (observer_ != nullptr) world_->remove_observer(observer_);
+  world_ = nullptr;
+  action_ = nullptr;
+  observer_ = nullptr;
+}
+
+Registration World::register_action(Action* action) {
+  add_action(action);
+  return Registration(this, action, nullptr);
+}
+
+Registration World::register_observer(StepObserver* observer) {
+  add_observer(observer);
+  return Registration(this, nullptr, observer);
 }
 
 void World::step(double frame_dt_s) {

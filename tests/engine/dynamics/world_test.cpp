@@ -244,5 +244,34 @@ TEST(World, AnAbsurdStateFaresAsInBullet) {
   }
 }
 
+// A Registration removes what it registered when it goes, once, however it was moved; an empty
+// one removes nothing.
+TEST(World, ARegistrationRemovesItsActionAndObserverWhenItGoes) {
+  World world({1.0 / 240.0, 0.0});
+  struct Counter final : Action, StepObserver {
+    int applied = 0, observed = 0;
+    void apply(const SubstepContext&) override { ++applied; }
+    std::string_view name() const override { return "counter"; }
+    void after_substep(const SubstepContext&) override { ++observed; }
+  } c;
+  Registration kept;
+  {
+    Registration a = world.register_action(&c);
+    Registration o = world.register_observer(&c);
+    world.step_substeps(2);
+    EXPECT_EQ(c.applied, 2);
+    EXPECT_EQ(c.observed, 2);
+    kept = std::move(o);  // the observer stays registered, the action goes with `a`
+    EXPECT_FALSE(o);
+  }
+  world.step_substeps(1);
+  EXPECT_EQ(c.applied, 2);
+  EXPECT_EQ(c.observed, 3);
+  kept.reset();
+  kept.reset();  // a second reset is a no-op
+  world.step_substeps(1);
+  EXPECT_EQ(c.observed, 3);
+}
+
 }  // namespace
 }  // namespace aar

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include "aar/dynamics/action.hpp"
@@ -42,6 +43,32 @@ struct WorldParams {
   int solver_iterations = 10;
 };
 
+class World;
+
+/// A registration with a World that undoes itself: destroying it (or reset()) removes the action
+/// or observer it registered. Move-only; the World must outlive it. For a plugin or model that
+/// adds its actions to a World it does not own: it keeps the registrations, not the chores.
+class Registration {
+ public:
+  Registration() = default;
+  Registration(Registration&& other) noexcept { *this = std::move(other); }
+  Registration& operator=(Registration&& other) noexcept;
+  Registration(const Registration&) = delete;
+  Registration& operator=(const Registration&) = delete;
+  ~Registration() { reset(); }
+  /// Removes what was registered (no-op when empty or moved from).
+  void reset() noexcept;
+  explicit operator bool() const { return world_ != nullptr; }
+
+ private:
+  friend class World;
+  Registration(World* world, Action* action, StepObserver* observer)
+      : world_(world), action_(action), observer_(observer) {}
+  World* world_ = nullptr;
+  Action* action_ = nullptr;
+  StepObserver* observer_ = nullptr;
+};
+
 class World {
  public:
   explicit World(const WorldParams& params);
@@ -58,6 +85,9 @@ class World {
   /// Registers an observer called after every internal substep. Not owned.
   void add_observer(StepObserver* observer);
   void remove_observer(StepObserver* observer);
+  /// add_action / add_observer, undone when the returned Registration goes.
+  [[nodiscard]] Registration register_action(Action* action);
+  [[nodiscard]] Registration register_observer(StepObserver* observer);
 
   /// Advances by `frame_dt_s` of simulated time with Bullet's fixed internal step
   /// (stepSimulation(frame_dt, max_substeps, fixed_dt), with enough substeps that no time is ever

@@ -90,8 +90,9 @@ struct ParameterChange {
   double value = 0.0;
 };
 
-/// A created plugin: the run's state. Its destructor must unregister everything it added to the
-/// World (actions, observers); the engine destroys it before the World. Its TimeSeries columns
+/// A created plugin: the run's state. It registers its actions and observers with
+/// World::register_action / register_observer and keeps the Registrations, which remove them when
+/// it goes; the engine destroys it before the World. Its TimeSeries columns
 /// capture it, so keep it alive until the last TimeSeries::sample().
 class PluginInstance {
  public:

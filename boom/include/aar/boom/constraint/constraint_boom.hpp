@@ -202,6 +202,8 @@ class ConstraintBoom final : public Action, public StepObserver {
   ConstraintBoomSubstep last_;
   std::function<void(const ConstraintBoomSubstep&)> callback_;
   StartCallback start_callback_;
+  Registration action_registration_;    ///< this, as the World's action
+  Registration observer_registration_;  ///< this, as the World's observer
 };
 
 }  // namespace aar::boom
