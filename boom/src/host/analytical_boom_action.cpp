@@ -62,7 +62,8 @@ void AnalyticalBoomAction::apply(const aar::SubstepContext& ctx) {
   if (last_.phase == LatchPhase::kLatched && loads_model_ && apply_loads_) {
     // Through the CG plus the model's moment: apply_force_OB(F, r) would add r x F itself and turn
     // moment_model: paper back into exact.
-    ownship_->apply_wrench_OB(last_.F_OB_applied_N, last_.M_OB_applied_Nm);
+    const aar::Mat3& R_W_OB = ownship_now_->R_W_OB;  // the attitude at the substep's start
+    ownship_->apply_wrench_W(R_W_OB * last_.F_OB_applied_N, R_W_OB * last_.M_OB_applied_Nm);
   }
 }
 

@@ -41,10 +41,10 @@ Wrench Ownship::step(const SubstepContext& ctx, const RigidBodyState& body,
   airflow_.v_OB_wake_mps = wake.v_OB_mps;
   airflow_.w_OB_wake_radps = wake.w_OB_radps;
 
-  OwnshipInputs in;
+  OwnshipInputs& in = in_;
   in.body = body;
   in.controls = controls_;
-  in.engines = engines_;
+  in.engines.spool = engines_.spool;  // same size as before: no allocation
   in.airflow = airflow_;
   in.height_agl_m = -body.p_W_m.z() - ground_altitude_m;
   const AeroState air = air_data(in.body, in.airflow);

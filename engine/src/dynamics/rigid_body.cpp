@@ -112,6 +112,11 @@ void RigidBody::apply_wrench_OB(const Vec3& F_OB, const Vec3& M_OB) {
   body_->applyTorque(to_bt(R * M_OB));
 }
 
+void RigidBody::apply_wrench_W(const Vec3& F_W, const Vec3& M_W) {
+  body_->applyCentralForce(to_bt(F_W));
+  body_->applyTorque(to_bt(M_W));
+}
+
 void RigidBody::apply_gyroscopic_midpoint(double h_s) {
   if (gyro_ != GyroscopicTerm::kMidpoint) {
     return;

@@ -117,7 +117,8 @@ class Simulation::SubstepInputs final : public Action {
       wake.w_OB_radps = s_->wake_last_.w_OB_wake_radps;
     }
     const Wrench w = s_->ownship_->step(ctx, in.ownship, wake);
-    s_->body_->apply_wrench_OB(w.F_OB_N, w.M_OB_Nm);
+    const Mat3& R_W_OB = in.ownship.R_W_OB;  // the body's attitude, read above
+    s_->body_->apply_wrench_W(R_W_OB * w.F_OB_N, R_W_OB * w.M_OB_Nm);
   }
   std::string_view name() const override { return "ownship"; }
 

@@ -96,6 +96,9 @@ class Ownship {
   double alpha_prev_ = 0.0;
   bool have_alpha_prev_ = false;
   bool in_range_ = true;
+  /// The step's inputs: rebuilt by every step (a buffer, kept so that the engines' spool vector
+  /// is not allocated every substep).
+  OwnshipInputs in_;
   AeroState last_air_;
   std::vector<double> last_thrust_;
   GroundEffectState last_ge_;

@@ -94,6 +94,9 @@ class RigidBody {
   void apply_moment_OB(const Vec3& M_OB);
   /// apply_force_OB(F_OB) then apply_moment_OB(M_OB), the attitude looked up once (same bits).
   void apply_wrench_OB(const Vec3& F_OB, const Vec3& M_OB);
+  /// A force through the CG [N] and a moment about it [N m], both in W axes (for a caller that has
+  /// the substep's attitude at hand and turned its OB loads already).
+  void apply_wrench_W(const Vec3& F_W, const Vec3& M_W);
 
   GyroscopicTerm gyroscopic_term() const { return gyro_; }
   /// Applies the midpoint gyroscopic torque for a substep of length h_s given the loads accumulated
