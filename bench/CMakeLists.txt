@@ -7,7 +7,7 @@ foreach(f ${files})
   aar_warnings(${stem})
 endforeach()
 
-# The constraint boom's benchmark needs its library.
-if(TARGET aar_boom_constraint AND TARGET constraint_boom_bench)
-  target_link_libraries(constraint_boom_bench PRIVATE aar::boom_constraint)
+# The constraint boom's benchmark needs its rig.
+if(TARGET aar_boom_rig AND TARGET constraint_boom_bench)
+  target_link_libraries(constraint_boom_bench PRIVATE aar::boom_rig)
 endif()

@@ -4,7 +4,7 @@
 // Run: build/constraint_boom_bench
 #include <benchmark/benchmark.h>
 
-#include "aar/boom/constraint/constraint_rig.hpp"
+#include "aar/boom/rig/constraint_rig.hpp"
 #include "aar/dynamics/constant_load.hpp"
 #include "aar/dynamics/world.hpp"
 

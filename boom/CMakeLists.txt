@@ -5,6 +5,9 @@
 #   aar::boom_constraint (static)                  constraint/: the boom as Bullet bodies and joints
 #   aar::boom_host       (static)                  host/: the boom in boomsim's engine: the scenario's
 #                                                  boom section, the engine action, strike detection
+#   aar::boom_rig        (static)                  rig/: a latched constraint-boom rig for the tests,
+#                                                  the benchmark and constraint_convergence (not in
+#                                                  the plugin)
 #   aar_plugin_boom      (MODULE, build/aar_plugin_boom.so) plugin/: the plugin boomsim loads
 file(GLOB AAR_BOOM_MODEL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/model/*.cpp)
 add_library(aar_boom STATIC ${AAR_BOOM_MODEL_SOURCES})
@@ -22,6 +25,11 @@ add_library(aar::boom_constraint ALIAS aar_boom_constraint)
 target_link_libraries(aar_boom_constraint PUBLIC aar::engine aar::boom)
 aar_warnings(aar_boom_constraint)
 
+add_library(aar_boom_rig STATIC ${CMAKE_CURRENT_SOURCE_DIR}/src/rig/constraint_rig.cpp)
+add_library(aar::boom_rig ALIAS aar_boom_rig)
+target_link_libraries(aar_boom_rig PUBLIC aar::boom_constraint)
+aar_warnings(aar_boom_rig)
+
 file(GLOB AAR_BOOM_HOST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/host/*.cpp)
 add_library(aar_boom_host STATIC ${AAR_BOOM_HOST_SOURCES})
 add_library(aar::boom_host ALIAS aar_boom_host)
@@ -37,5 +45,5 @@ aar_warnings(aar_plugin_boom)
 
 # The convergence table of docs/constraint-boom.md: build/constraint_convergence
 add_executable(constraint_convergence ${CMAKE_CURRENT_SOURCE_DIR}/tools/constraint_convergence.cpp)
-target_link_libraries(constraint_convergence PRIVATE aar::boom_constraint)
+target_link_libraries(constraint_convergence PRIVATE aar::boom_rig)
 aar_warnings(constraint_convergence)

@@ -54,7 +54,7 @@ add_test(NAME BoomCApi.C89HostLinksWithTheDocumentedLine
     -P ${CMAKE_CURRENT_SOURCE_DIR}/boom/model/c_client/check_c89_host.cmake)
 set_tests_properties(BoomCApi.C89HostLinksWithTheDocumentedLine PROPERTIES LABELS boom)
 
-aar_add_gtest_dir(boom/constraint LABEL boom LIBS aar::boom_constraint)
+aar_add_gtest_dir(boom/constraint LABEL boom LIBS aar::boom_rig)
 aar_add_gtest_dir(boom/host LABEL boom LIBS aar::boom_host)
 # tests/boom/plugin: loads build/aar_plugin_boom.so exactly as boomsim does, so these link the
 # engine and the boom's pure geometry (aar::boom) only, never the plugin's code.

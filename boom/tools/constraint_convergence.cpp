@@ -8,7 +8,7 @@
 #include <ctime>
 #include <string>
 
-#include "aar/boom/constraint/constraint_rig.hpp"
+#include "aar/boom/rig/constraint_rig.hpp"
 
 int main(int argc, char** argv) {
   const double duration = argc > 1 ? std::atof(argv[1]) : 10.0;

@@ -8,7 +8,7 @@
 #include <cstdio>
 #include <string>
 
-#include "aar/boom/constraint/constraint_rig.hpp"
+#include "aar/boom/rig/constraint_rig.hpp"
 
 namespace aar::boom {
 namespace {

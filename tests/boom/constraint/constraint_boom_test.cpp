@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-#include "aar/boom/constraint/constraint_rig.hpp"
+#include "aar/boom/rig/constraint_rig.hpp"
 #include "aar/dynamics/bullet_conversions.hpp"
 
 namespace aar::boom {

@@ -1,4 +1,4 @@
-#include "aar/boom/constraint/constraint_rig.hpp"
+#include "aar/boom/rig/constraint_rig.hpp"
 
 #include <cmath>
 
