@@ -12,6 +12,7 @@
 
 #include "aar/assets/mesh_asset.hpp"
 #include "aar/assets/mesh_collision.hpp"
+#include "aar/boom/host/boom_mesh.hpp"
 #include "aar/boom/host/boom_strike.hpp"
 #include "aar/boom/model/boom_pose.hpp"
 #include "aar/dynamics/bullet_conversions.hpp"
@@ -73,8 +74,8 @@ BENCHMARK(BM_SubstepNoCollision);
 /// Arg 2: boom far away (broad phase only). Second arg: hull vertex limit.
 void BM_SubstepWithStrikeMonitor(benchmark::State& state) {
   const MeshAsset own = load_ownship_mesh(asset("e7a.glb"));
-  const MeshAsset boom = load_boom_mesh(asset("arbs_boom.glb"));
-  const BoomMeshGeometry bg = boom_geometry(boom);
+  const MeshAsset boom = aar::boom::load_boom_mesh(asset("arbs_boom.glb"));
+  const aar::boom::BoomMeshGeometry bg = aar::boom::boom_geometry(boom);
   HullParams hp;
   hp.max_vertices = static_cast<int>(state.range(1));
   World world(WorldParams{1.0 / 240.0, 0.0});

@@ -4,7 +4,7 @@
 file(GLOB BOOMSIM_TOOLS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(boomsim_tools STATIC ${BOOMSIM_TOOLS_SOURCES})
 target_include_directories(boomsim_tools PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(boomsim_tools PUBLIC aar::engine aar::boom PRIVATE assimp::assimp)
+target_link_libraries(boomsim_tools PUBLIC aar::engine aar::boom aar::boom_host PRIVATE assimp::assimp)
 aar_warnings(boomsim_tools)
 
 file(GLOB BOOMSIM_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)

@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "aar/assets/mesh_asset.hpp"
+#include "aar/boom/host/boom_mesh.hpp"
 #include "aar/boom/model/boom_pose.hpp"
 #include "aar/core/frames.hpp"
 #include "aar/io/input_error.hpp"
@@ -209,7 +210,7 @@ nlohmann::json read_summary(const fs::path& run_dir) {
 /// The meshes of the scene and the geometry they fix.
 struct SceneAssets {
   MeshAsset tanker, boom, own;
-  BoomMeshGeometry bg;
+  boom::BoomMeshGeometry bg;
   Vec3 p_TB_pivot = Vec3::Zero();
   Vec3 p_OB_uarrsi = Vec3::Zero();
   /// What was defaulted of the tanker's and the boom's meshes: for the notes of a run that draws
@@ -230,9 +231,9 @@ SceneAssets load_assets(const fs::path& run_dir, const nlohmann::json& summary, 
                                      summary_file, &info->notes);
   SceneAssets a;
   a.tanker = load_tanker_mesh(info->tanker_mesh);
-  a.boom = load_boom_mesh(info->boom_mesh);
+  a.boom = boom::load_boom_mesh(info->boom_mesh);
   a.own = load_ownship_mesh(info->ownship_mesh);
-  a.bg = boom_geometry(a.boom);
+  a.bg = boom::boom_geometry(a.boom);
   a.p_TB_pivot = tanker_geometry(a.tanker).p_TB_boom_pivot;
   a.p_OB_uarrsi = ownship_geometry(a.own).p_OB_uarrsi;
   a.tanker_boom_notes = std::move(tanker_boom_notes);
@@ -256,7 +257,7 @@ Track read_track(const fs::path& run_dir, const nlohmann::json& summary, const S
   const bool has_tanker = tab.index("tanker_p_W_x_m") >= 0 || tab.index("p_W_x_m") < 0;
   std::string unsaid;
   std::string* const tanker_notes = has_tanker ? notes : &unsaid;
-  const BoomMeshGeometry& bg = a.bg;
+  const boom::BoomMeshGeometry& bg = a.bg;
   const nlohmann::json geo = summary.value("boom_geometry", nlohmann::json());
   const double elev0 =
       number_or(geo, "nominal_elevation_rad", 30.0 * std::numbers::pi / 180.0, summary_file,

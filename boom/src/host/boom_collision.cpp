@@ -1,5 +1,7 @@
 #include "aar/boom/host/boom_collision.hpp"
 
+#include "aar/boom/host/boom_mesh.hpp"
+
 #include <BulletCollision/BroadphaseCollision/btDbvtBroadphase.h>
 #include <BulletCollision/CollisionDispatch/btCollisionDispatcher.h>
 #include <BulletCollision/CollisionDispatch/btCollisionObject.h>

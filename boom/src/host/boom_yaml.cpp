@@ -1,5 +1,7 @@
 #include "aar/boom/host/boom_yaml.hpp"
 
+#include "aar/boom/host/boom_mesh.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <string>

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "aar/boom/host/boom_mesh.hpp"
 #include "aar/boom/model/boom_pose.hpp"
 #include "aar/dynamics/bullet_conversions.hpp"
 #include "aar/dynamics/world.hpp"

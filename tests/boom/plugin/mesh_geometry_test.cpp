@@ -115,8 +115,8 @@ TEST(MeshGeometry, BoomLengthFromTheMeshSetsDbAndTheLateralForce) {
   const double L_full[2] = {17.0, 18.0};
   const char* meshes[2] = {"arbs_boom.glb", "variants/arbs_boom_18m.glb"};
   for (int k = 0; k < 2; ++k) {
-    const MeshAsset m = load_boom_mesh(mesh_path(meshes[k]));
-    ASSERT_NEAR(boom_geometry(m).length_full_m, L_full[k], 1e-6);
+    const MeshAsset m = load_mesh_asset(mesh_path(meshes[k]), "pivot", {"nozzle"});
+    ASSERT_NEAR(m.point("nozzle").norm(), L_full[k], 1e-6);
     const Vec3 p_TB_uarrsi =
         Vec3(-24.5, 0, 0) + p_TB_nozzle_from_pivot(30 * kDeg, psi, L_full[k] - x);
     // The envelope within this boom's reach [L_full - 6 m, L_full].

@@ -157,8 +157,8 @@ TEST(MeshHulls, SlabsOfALongPartCoverItExactly) {
 }
 
 TEST(MeshHulls, MissingPartIsAMeshError) {
-  const MeshAsset boom = load_boom_mesh(asset("arbs_boom.glb"));
-  EXPECT_THROW(make_hull_compound(boom, {"drogue"}), MeshError);
+  const MeshAsset tanker = load_tanker_mesh(asset("kc30a.glb"));
+  EXPECT_THROW(make_hull_compound(tanker, {"drogue"}), MeshError);
 }
 
 TEST(CollisionFilter, BoomPartsMeetOnlyTheOwnship) {

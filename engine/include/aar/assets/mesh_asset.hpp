@@ -101,12 +101,11 @@ MeshAsset load_mesh_at_key(const YamlMap& m, const std::string& key,
 /// The nodes each asset kind must have.
 const std::vector<std::string>& ownship_required_nodes();  ///< cg, uarrsi, engine_*, wake points
 const std::vector<std::string>& tanker_required_nodes();   ///< cg, boom_pivot
-const std::vector<std::string>& boom_required_nodes();     ///< pivot, telescope_root, nozzle
 
-/// load_mesh_asset with the ownship's / tanker's / boom's reference and required nodes.
+/// load_mesh_asset with the ownship's / tanker's reference and required nodes (the boom's are the
+/// boom's: aar/boom/host/boom_mesh.hpp).
 MeshAsset load_ownship_mesh(const std::string& file);
 MeshAsset load_tanker_mesh(const std::string& file);
-MeshAsset load_boom_mesh(const std::string& file);
 
 /// The ownship's geometry from its mesh, OB axes [m] from the CG.
 struct OwnshipMeshGeometry {
@@ -120,19 +119,6 @@ struct TankerMeshGeometry {
   Vec3 p_TB_boom_pivot;
 };
 TankerMeshGeometry tanker_geometry(const MeshAsset& tanker);
-
-/// The boom's geometry from its mesh, BB axes [m] from the pivot, at full extension.
-struct BoomMeshGeometry {
-  Vec3 p_BB_telescope_root;  ///< inner end of the telescope at full extension
-  Vec3 p_BB_nozzle;          ///< nozzle tip at full extension
-  /// |nozzle - pivot| at full extension [m]: the boom model's L_full (d_b = L_full - x).
-  double length_full_m = 0.0;
-  /// |nozzle_retracted - pivot| [m] if the optional `nozzle_retracted` node is there, else NaN.
-  double length_retracted_m = 0.0;
-  /// length_full_m - length_retracted_m [m] (NaN without `nozzle_retracted`).
-  double telescope_travel_m = 0.0;
-};
-BoomMeshGeometry boom_geometry(const MeshAsset& boom);
 
 /// Tolerance for a number given both by a mesh node and by a scenario or aircraft file [m].
 inline constexpr double kMeshAgreementTolerance_m = 1e-3;
