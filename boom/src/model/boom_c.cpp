@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <iterator>
 #include <new>
 #include <string>
 #include <string_view>
@@ -31,17 +32,18 @@ Mat3 m3(const double* a) {
   return m;
 }
 
+/// aar_boom_params' nine tuning fields, in the order of kTuningParameters (the paper's).
+constexpr double aar_boom_params::*kCTuningFields[] = {
+    &aar_boom_params::K_rtheta,  &aar_boom_params::B_rtheta,  &aar_boom_params::K_rpsi,
+    &aar_boom_params::B_rpsi,    &aar_boom_params::K_x,       &aar_boom_params::B_x,
+    &aar_boom_params::F_rmpinit, &aar_boom_params::M_rmpinit, &aar_boom_params::t_rmp};
+static_assert(std::size(kCTuningFields) == aar::boom::kTuningParameters.size());
+
 aar::boom::BoomParams from_c(const aar_boom_params& c) {
   aar::boom::BoomParams p;
-  p.tuning.K_rtheta_Nm_per_rad = c.K_rtheta;
-  p.tuning.B_rtheta_Nms_per_rad = c.B_rtheta;
-  p.tuning.K_rpsi_Nm_per_rad = c.K_rpsi;
-  p.tuning.B_rpsi_Nms_per_rad = c.B_rpsi;
-  p.tuning.K_x_N_per_m = c.K_x;
-  p.tuning.B_x_Ns_per_m = c.B_x;
-  p.tuning.F_rmpinit = c.F_rmpinit;
-  p.tuning.M_rmpinit = c.M_rmpinit;
-  p.tuning.t_rmp_s = c.t_rmp;
+  for (std::size_t i = 0; i < std::size(kCTuningFields); ++i) {
+    p.tuning.*(aar::boom::kTuningParameters[i].field) = c.*kCTuningFields[i];
+  }
   auto& g = p.geometry;
   g.p_TB_pivot_m = v3(c.p_TB_pivot_m);
   g.nominal_elevation_rad = c.nominal_elevation_rad;
@@ -78,15 +80,9 @@ aar::boom::BoomParams from_c(const aar_boom_params& c) {
 aar_boom_params to_c(const aar::boom::BoomParams& p) {
   aar_boom_params c;
   std::memset(&c, 0, sizeof c);
-  c.K_rtheta = p.tuning.K_rtheta_Nm_per_rad;
-  c.B_rtheta = p.tuning.B_rtheta_Nms_per_rad;
-  c.K_rpsi = p.tuning.K_rpsi_Nm_per_rad;
-  c.B_rpsi = p.tuning.B_rpsi_Nms_per_rad;
-  c.K_x = p.tuning.K_x_N_per_m;
-  c.B_x = p.tuning.B_x_Ns_per_m;
-  c.F_rmpinit = p.tuning.F_rmpinit;
-  c.M_rmpinit = p.tuning.M_rmpinit;
-  c.t_rmp = p.tuning.t_rmp_s;
+  for (std::size_t i = 0; i < std::size(kCTuningFields); ++i) {
+    c.*kCTuningFields[i] = p.tuning.*(aar::boom::kTuningParameters[i].field);
+  }
   const auto& g = p.geometry;
   put(g.p_TB_pivot_m, c.p_TB_pivot_m);
   c.nominal_elevation_rad = g.nominal_elevation_rad;

@@ -5,6 +5,8 @@
 // threads).
 #include <gtest/gtest.h>
 
+#include <utility>
+
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -303,6 +305,41 @@ TEST(BoomCApi, TuningParametersByNameOnALiveBoom) {
 
 // A trainer's rewind: save the latch state, fly on through a disconnect, restore it, and the boom
 // carries on exactly as one that never disconnected.
+// Each of the nine fields of aar_boom_params reaches the parameter of its own name, and comes back
+// in the same field: distinct values, so a swapped pair fails.
+TEST(BoomCApi, EachTuningFieldIsTheParameterOfItsName) {
+  aar_boom_params p;
+  aar_boom_default_params(&p);
+  p.K_rtheta = 1.0e5;
+  p.B_rtheta = 2.1e6;
+  p.K_rpsi = 3.0e5;
+  p.B_rpsi = 2.4e6;
+  p.K_x = 5.0e3;
+  p.B_x = 1.6e4;
+  p.F_rmpinit = 0.7;
+  p.M_rmpinit = 0.8;
+  p.t_rmp = 0.9;
+  aar_boom* b = nullptr;
+  char msg[200] = "";
+  ASSERT_EQ(aar_boom_create(&p, &b, msg, sizeof msg), AAR_BOOM_OK) << msg;
+  const std::pair<const char*, double> want[] = {
+      {"K_rtheta", 1.0e5}, {"B_rtheta", 2.1e6}, {"K_rpsi", 3.0e5},
+      {"B_rpsi", 2.4e6},   {"K_x", 5.0e3},      {"B_x", 1.6e4},
+      {"F_rmpinit", 0.7},  {"M_rmpinit", 0.8},  {"t_rmp", 0.9}};
+  for (const auto& [name, value] : want) {
+    double got = 0.0;
+    ASSERT_EQ(aar_boom_get_param(b, name, &got), AAR_BOOM_OK) << name;
+    EXPECT_EQ(got, value) << name;
+  }
+  aar_boom_params back;
+  ASSERT_EQ(aar_boom_get_params(b, &back), AAR_BOOM_OK);
+  EXPECT_EQ(back.K_rtheta, p.K_rtheta);
+  EXPECT_EQ(back.B_rpsi, p.B_rpsi);
+  EXPECT_EQ(back.K_x, p.K_x);
+  EXPECT_EQ(back.t_rmp, p.t_rmp);
+  aar_boom_destroy(b);
+}
+
 TEST(BoomCApi, SavedLatchStateRewindsTheBoom) {
   const LatchedCase k;
   aar_boom_params c;
