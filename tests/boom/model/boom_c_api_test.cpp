@@ -5,13 +5,12 @@
 // threads).
 #include <gtest/gtest.h>
 
-#include <utility>
-
 #include <cmath>
 #include <cstring>
 #include <limits>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include "aar/boom/model/analytical_boom.hpp"
