@@ -230,12 +230,16 @@ JointState ConstraintBoom::joint_state() const {
   return joint_state_in(tanker_frame());
 }
 
-JointState ConstraintBoom::joint_state_in(const TankerFrame& tf) const {
+JointState ConstraintBoom::joint_state_in(const TankerFrame& tf, Vec3* p_W_nozzle_out,
+                                          Vec3* v_W_nozzle_out) const {
   const auto& [R_W_TB, p_T, v_T, w_T] = tf;
   const Mat3 R_W_BM = to_eigen_matrix(tube_->getCenterOfMassTransform().getBasis());
   const Vec3 p_noz = p_W_nozzle();
+  const Vec3 v_noz = v_W_nozzle();
+  if (p_W_nozzle_out != nullptr) *p_W_nozzle_out = p_noz;
+  if (v_W_nozzle_out != nullptr) *v_W_nozzle_out = v_noz;
   const Vec3 w_rel_W = to_eigen(tube_->getAngularVelocity()) - w_T;
-  const Vec3 v_rel_W = v_W_nozzle() - chord_velocity(v_T, w_T, p_noz - p_T, world_.fixed_dt_s());
+  const Vec3 v_rel_W = v_noz - chord_velocity(v_T, w_T, p_noz - p_T, world_.fixed_dt_s());
   return joint_state_from_boom(params_.geometry, R_W_TB.transpose() * R_W_BM,
                                R_W_TB.transpose() * (p_noz - p_T), R_W_TB.transpose() * w_rel_W,
                                R_W_TB.transpose() * v_rel_W);
@@ -315,10 +319,13 @@ void ConstraintBoom::apply(const SubstepContext& ctx) {
   //    they are consistent (zero for a boom fixed in a turning tanker).
   set_tanker_pose(ts);
   const TankerFrame tf{ts.R_W_TB, ts.p_W_m, v_W_tanker_last_, w_W_tanker_last_};
-  JointState s = joint_state_in(tf);
+  Start start;
+  start.t_s = t;
+  start.joint = joint_state_in(tf, &start.p_W_nozzle, &start.v_W_nozzle);
+  JointState s = start.joint;
   if (start_callback_) {
     const bool was_latched = latched();
-    start_callback_(t, s);
+    start_callback_(start);
     // A latch placed the boom bodies at the UARRSI: the law sees them there.
     if (latched() && !was_latched) s = joint_state_in(tf);
   }

@@ -189,6 +189,7 @@ class BoomPlugin final : public aar::PluginInstance, public aar::StepObserver {
   BoomPlugin(const BoomPluginModel& model, aar::PluginContext& ctx)
       : world_(ctx.world),
         ownship_(ctx.ownship),
+        inputs_(ctx.inputs),
         events_(ctx.events),
         spec_(model.spec()),
         params_(spec_.params),
@@ -337,7 +338,7 @@ class BoomPlugin final : public aar::PluginInstance, public aar::StepObserver {
     // The latch logic at the start of each substep, on its start state, before the law acts (as
     // the analytical model's does).
     boom_->set_start_callback(
-        [this](double t, const aar::boom::JointState& s) { latch_step(t, s); });
+        [this](const aar::boom::ConstraintBoom::Start& start) { latch_step(start); });
     boom_->set_law([this](const aar::boom::JointState& /*s: start_*/, double t, double) {
       // The state machine's latch time (a scenario that starts latched has its ramp complete).
       const double since = std::max(0.0, t - latch_.t_latched_s);  // called only when latched
@@ -402,17 +403,21 @@ class BoomPlugin final : public aar::PluginInstance, public aar::StepObserver {
     driver_->count_substep(latch_.phase, dt);
   }
 
-  /// The latch state machine at the start of a substep, on its start state `s` (that of the end
+  /// The latch state machine at the start of a substep, on its start state (that of the end
   /// of the previous substep), before the law acts: where ConstraintBoom::latch/disconnect take
   /// effect in this very substep, as the analytical model's does. Also works out the start
   /// state's analytical pose, which the law, the envelope and the record all use.
-  void latch_step(double t_s, const aar::boom::JointState& s) {
-    start_ = analytical_pose(s);
+  void latch_step(const aar::boom::ConstraintBoom::Start& start) {
+    const double t_s = start.t_s;
+    start_ = analytical_pose(start.joint);
     law_.ran = false;
     const aar::boom::LatchDriver::Requests req = driver_->take(t_s, world_.fixed_dt_s());
-    const Vec3& p_uarrsi_OB = params_.geometry.p_OB_uarrsi_m;
-    const Vec3 d = ownship_.p_W_point(p_uarrsi_OB) - boom_->p_W_nozzle();
-    const Vec3 v = ownship_.v_W_point(p_uarrsi_OB) - boom_->v_W_nozzle();
+    // The UARRSI from the substep's inputs (the ownship's state at its start).
+    const aar::RigidBodyState& o = inputs_.ownship;
+    const Vec3 r_W = o.R_W_OB * params_.geometry.p_OB_uarrsi_m;
+    const Vec3 d = o.p_W_m + r_W - start.p_W_nozzle;
+    const Vec3 v = o.v_W_mps + o.R_W_OB * o.w_OB_radps.cross(params_.geometry.p_OB_uarrsi_m) -
+                   start.v_W_nozzle;
     aar::boom::LatchInputs in;
     in.t_s = t_s;
     const aar::boom::CaptureKinematics c = aar::boom::capture_kinematics(d, v);
@@ -485,6 +490,7 @@ class BoomPlugin final : public aar::PluginInstance, public aar::StepObserver {
 
   aar::World& world_;
   aar::RigidBody& ownship_;
+  const aar::StepInputs& inputs_;  ///< this substep's inputs (filled before the boom's actions)
   aar::EventLog& events_;
   aar::boom::BoomSpec spec_;
   BoomParams params_;  ///< the live parameters (set_parameter changes them)

@@ -114,7 +114,15 @@ class ConstraintBoom final : public Action, public StepObserver {
   /// Called at the start of every substep with its time and the joint state then, before the law
   /// or the hold controller acts: the place for latch logic (latch(), disconnect() and
   /// set_command() take effect in that very substep). Optional.
-  using StartCallback = std::function<void(double t_s, const JointState& s)>;
+  /// What the start callback is given: the substep's time, the joint state then and the nozzle's
+  /// position and velocity it was worked out from (W).
+  struct Start {
+    double t_s = 0.0;
+    JointState joint;
+    Vec3 p_W_nozzle = Vec3::Zero();
+    Vec3 v_W_nozzle = Vec3::Zero();
+  };
+  using StartCallback = std::function<void(const Start& start)>;
   void set_start_callback(StartCallback cb) { start_callback_ = std::move(cb); }
   /// Command for the hold controller (used while not latched).
   void set_command(const JointState& cmd) { command_ = cmd; }
@@ -173,7 +181,9 @@ class ConstraintBoom final : public Action, public StepObserver {
     Vec3 w_W;
   };
   TankerFrame tanker_frame() const;
-  JointState joint_state_in(const TankerFrame& tf) const;
+  /// The joint state in frame tf; the nozzle's position and velocity it used, if asked for.
+  JointState joint_state_in(const TankerFrame& tf, Vec3* p_W_nozzle = nullptr,
+                            Vec3* v_W_nozzle = nullptr) const;
   void place_boom(const JointState& s, const TankerFrame& tf);
   void set_tanker_pose(const TankerState& ts);
   void set_tanker_velocity_over(const TankerState& a, const TankerState& b, double h_s);
