@@ -13,10 +13,12 @@ set(AAR_FUZZ_ENGINE_SOURCES
   wake/wake_table io/yaml_reader)
 list(TRANSFORM AAR_FUZZ_ENGINE_SOURCES PREPEND ${PROJECT_SOURCE_DIR}/engine/src/)
 list(TRANSFORM AAR_FUZZ_ENGINE_SOURCES APPEND .cpp)
+# The boom's mesh nodes and geometry (the mesh harness loads a boom mesh).
+list(APPEND AAR_FUZZ_ENGINE_SOURCES ${PROJECT_SOURCE_DIR}/boom/src/host/boom_mesh.cpp)
 
 add_library(aar_fuzz_loaders STATIC ${AAR_FUZZ_ENGINE_SOURCES})
 target_include_directories(aar_fuzz_loaders PUBLIC ${PROJECT_SOURCE_DIR}/core/include
-  ${PROJECT_SOURCE_DIR}/engine/include)
+  ${PROJECT_SOURCE_DIR}/engine/include ${PROJECT_SOURCE_DIR}/boom/include)
 target_link_libraries(aar_fuzz_loaders
   PUBLIC aar_bullet Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json assimp::assimp)
 target_compile_definitions(aar_fuzz_loaders PUBLIC AAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

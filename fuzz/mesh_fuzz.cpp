@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "aar/assets/mesh_asset.hpp"
+#include "aar/boom/host/boom_mesh.hpp"
 #include "aar/io/input_error.hpp"
 #include "fuzz_support.hpp"
 
@@ -15,8 +16,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       aar::fuzz::scratch_dir() / (text ? "fuzz_input.gltf" : "fuzz_input.glb");
   aar::fuzz::write_bytes(input, data, size);
   try {
-    const aar::MeshAsset mesh = aar::load_boom_mesh(input.string());
-    (void)aar::boom_geometry(mesh);
+    const aar::MeshAsset mesh = aar::boom::load_boom_mesh(input.string());
+    (void)aar::boom::boom_geometry(mesh);
   } catch (const aar::InputError&) {
   }
   return 0;
