@@ -7,6 +7,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <utility>
+
+#include "aar/boom/constraint/constraint_geometry.hpp"
+#include "aar/boom/model/boom_pose.hpp"
 
 namespace aar::boom {
 namespace {
@@ -215,6 +219,37 @@ TEST(AnalyticalLaw, LawFromThePosesJacobianIsTheLawFromTheState) {
   const Mat3 J_other = analytical_pose(p.geometry, rot, state(-0.02, 0.07, 1.0)).J_TB;
   EXPECT_NE(analytical_joint_loads(p, rot, pose.q_a, J_other, 0.7).vec(),
             analytical_joint_loads(p, rot, pose.q_a, pose.J_TB, 0.7).vec());
+}
+
+// The boom's three body frames are one frame up to a half turn: the analytical model's TR and the
+// mesh's BB both have x from the nozzle to the pivot (BB = TR), and the constraint boom's BM has x
+// from the pivot to the nozzle, BM = BB turned by pi about z. Checked for the same physical pose
+// in both coordinate conventions, at zero and at a non-zero nominal azimuth.
+TEST(BoomFrames, TrIsBbAndBmIsBbTurnedHalfAboutZ) {
+  const Mat3 Rz_pi = Eigen::AngleAxisd(kPi, Vec3::UnitZ()).toRotationMatrix();
+  for (const double azimuth0 : {0.0, -9.0 * kDeg}) {
+    BoomGeometry g;
+    g.nominal_azimuth_rad = azimuth0;
+    const ConstraintBoomGeometry c = constraint_geometry_of(g);
+    for (const auto& [theta, psi] : {std::pair{0.08, -0.11}, std::pair{-0.2, 0.3}}) {
+      JointState s = pose();
+      s.theta_rad = theta;
+      s.psi_rad = psi;
+      const BoomCoordinates q = analytical_coordinates(g, s);
+      const Mat3 R_TB_TR = R_TB_TP(g) * q.R_TP_TR;
+      const Mat3 R_TB_BB_ = R_TB_BB_from_boom_coordinates(
+          g.nominal_elevation_rad, g.nominal_azimuth_rad, q.theta_rad, q.psi_rad);
+      EXPECT_LT((R_TB_TR - R_TB_BB_).norm(), kExact) << azimuth0 << " " << theta;
+      // The constraint boom's angles are the gimbal's own: elevation e0 + theta, azimuth a0 + psi.
+      const Mat3 R_TB_BB_gimbal =
+          R_TB_BB(g.nominal_elevation_rad + s.theta_rad, g.nominal_azimuth_rad + s.psi_rad);
+      EXPECT_LT((R_TB_BM(c, s.theta_rad, s.psi_rad) - R_TB_BB_gimbal * Rz_pi).norm(), kExact)
+          << azimuth0 << " " << theta;
+      // The same physical boom: the nozzle on BB's -x, L from the pivot, either way.
+      const double L = q.length_m;
+      EXPECT_LT((R_TB_BB_ * Vec3(-L, 0, 0) - R_TB_BB_gimbal * Vec3(-L, 0, 0)).norm(), 1e-9);
+    }
+  }
 }
 
 }  // namespace
