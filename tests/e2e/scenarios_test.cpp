@@ -85,6 +85,10 @@ TEST(Scenarios, FreeAirTrimHoldsAltitudeAndSpeedHandsOff) {
   const auto& tas = r.columns.at("tas_mps");
   EXPECT_LT(std::abs(z.back() - z.front()), 1.0);  // hands off: within 1 m after 60 s
   EXPECT_LT(std::abs(tas.back() - tas[1]), 0.1);   // and 0.1 m/s (row 0 precedes any aero)
+  // No boom section: no boom model (not "none", which is one) and no contact point.
+  EXPECT_TRUE(r.summary["boom_model"].is_null());
+  EXPECT_FALSE(r.summary.contains("contact_point_TB_m"));
+  EXPECT_EQ(r.columns.count("dp_TB_uarrsi_x_m"), 0u);
 }
 
 // wake_trim's run: the free-air trim flown hands off from 100 m behind the tanker, clear of it; in

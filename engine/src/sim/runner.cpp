@@ -316,7 +316,7 @@ RunResult run_scenario(const ScenarioSpec& spec, const RunOptions& options) {
   summary["source_file"] = spec.source_file;
   summary["provenance"] = provenance_json(spec);
   write_text_file(out.file(kResolvedScenarioFile), resolved_scenario_yaml(spec));
-  summary["boom_model"] = sim.boom_model();
+  summary["boom_model"] = nullptr;  // here for the key's place; Simulation::write_summary fills it
   summary["sim_time_s"] = r.sim_time_s;
   summary["steps"] = r.steps;
   summary["physics_rate_hz"] = spec.simulation.physics_rate_hz;

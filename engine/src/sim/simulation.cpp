@@ -237,8 +237,9 @@ std::optional<Vec3> Simulation::contact_point_TB() const {
   return p_TB_contact_;
 }
 
-std::string Simulation::boom_model() const {
-  return boom_model_ ? boom_model_->model_name() : "none";
+std::optional<std::string> Simulation::boom_model() const {
+  if (!boom_model_) return std::nullopt;
+  return boom_model_->model_name();
 }
 
 void Simulation::build_ownship(const AircraftParams& aircraft) {
@@ -498,7 +499,9 @@ void Simulation::step(std::int64_t n) {
 }
 
 void Simulation::write_summary(nlohmann::ordered_json& summary) const {
-  summary["boom_model"] = boom_model();
+  // The boom's own name for its model; null without a boom section (not "none", which is a boom
+  // model: the latch logic without loads).
+  summary["boom_model"] = boom_model_ ? nlohmann::ordered_json(boom_model_->model_name()) : nullptr;
   if (workload_) {
     const PilotWorkload wl = workload_->meter.workload();
     summary["pilot_workload"] = {

@@ -56,8 +56,8 @@ class Simulation {
   EventLog& events() { return events_; }
   const EventLog& events() const { return events_; }
   const ScenarioSpec& spec() const { return spec_; }
-  /// The boom model in force, as the boom names it ("none" without a boom section).
-  std::string boom_model() const;
+  /// The boom model in force, as the boom names it; nullopt without a boom section.
+  std::optional<std::string> boom_model() const;
   /// The ownship's rigid body (the skeleton's lone body too).
   RigidBody& body() { return *body_; }
   /// The boom's nominal contact point [m, TB from the tanker CG], as the boom's model gives it;
