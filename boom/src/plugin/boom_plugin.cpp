@@ -1,12 +1,14 @@
 // The boom as a run-time plugin: boomsim dlopens build/aar_plugin_boom.so and calls its entry
-// (aar/sim/plugin_api.hpp). It reads the scenario's `boom:` section and runs one of three models
-// through the same latch state machine (aar/boom/model/latch.hpp), the same columns and events:
+// (aar/sim/plugin_api.hpp). Its model (BoomPluginModel) reads the scenario's `boom:` section; its
+// instance (BoomPlugin) runs one of three models behind one interface, BoomRun, through the same
+// latch driver (aar/boom/host/latch_driver.hpp), the same columns and events:
 //   model: none        the latch logic and boom coordinates only, no boom loads (the trainer before
-//                      the paper's change): AnalyticalBoomAction with its loads zeroed;
-//   model: analytical  the paper's massless boom: AnalyticalBoomAction;
+//                      the paper's change): AnalyticalRun, its loads zeroed;
+//   model: analytical  the paper's massless boom: AnalyticalRun (AnalyticalBoomAction);
 //   model: constraint  the boom as Bullet bodies and joints (aar::boom::ConstraintBoom) driven by
 //                      the analytical law (analytical_law.hpp), with the analytical model evaluated
-//                      every substep on its state as a shadow (paper form and exact mapping).
+//                      every substep on its state as a shadow (paper form and exact mapping):
+//                      ConstraintRun.
 // docs/boom-model.md lists the keys and columns; docs/constraint-boom.md the constraint side.
 #include <BulletDynamics/Dynamics/btRigidBody.h>
 
@@ -184,133 +186,72 @@ class BoomCollisionAction final : public aar::Action {
   std::function<aar::boom::BoomPoseW()> pose_;
 };
 
-class BoomPlugin final : public aar::PluginInstance, public aar::StepObserver {
+/// One boom model running in a World: what both models give the plugin's common parts (commands,
+/// parameter changes, strike detection, the latch statistics, the summary). Each registers its own
+/// actions, observers and columns.
+class BoomRun {
  public:
-  BoomPlugin(const BoomPluginModel& model, aar::PluginContext& ctx)
-      : world_(ctx.world),
-        ownship_(ctx.ownship),
-        inputs_(ctx.inputs),
-        events_(ctx.events),
-        spec_(model.spec()),
-        params_(spec_.params),
-        rot_(aar::boom::geometry_rotations(params_.geometry)),
-        loads_enabled_(model.loads_enabled()) {
-    if (spec_.model == BoomModel::kConstraint) {
-      if (ctx.tanker_path == nullptr) {
-        throw std::invalid_argument("the constraint boom needs the tanker's path");
-      }
-      build_constraint(ctx);
-    } else {
-      action_ = std::make_unique<aar::boom::AnalyticalBoomAction>(
-          &ctx.ownship, &ctx.inputs.ownship, &ctx.inputs.tanker, spec_, &ctx.events,
-          world_.time_s(), loads_enabled_);
-      registrations_.push_back(world_.register_action(action_.get()));
-      action_->add_columns(ctx.outputs);
-      driver_ = &action_->driver();
-    }
-    build_collision(ctx);
-    registrations_.push_back(world_.register_observer(this));
-  }
-  // The registrations go first (declared last), then ConstraintBoom unregisters itself and
-  // removes its bodies.
-  ~BoomPlugin() override = default;
-  bool command(std::string_view command, double t_s) override {
-    (void)t_s;  // takes effect at the next substep, like a scheduled disconnect
-    if (command != "disconnect") return false;
-    driver_->command_disconnect();
-    return true;
-  }
+  virtual ~BoomRun() = default;
+  /// The latch driver: commands, scheduled disconnects, strikes, events, statistics.
+  virtual aar::boom::LatchDriver& driver() = 0;
+  virtual const aar::boom::LatchDriver& driver() const = 0;
+  /// The latch phase of the substep just taken.
+  virtual LatchPhase phase() const = 0;
+  /// New parameters (the tuning changes), from the next substep.
+  virtual void set_params(const BoomParams& p) = 0;
+  /// Where the boom is now, in W (the strike detection's hulls).
+  virtual aar::boom::BoomPoseW pose() const = 0;
+  /// The model's own summary keys.
+  virtual void write_summary(nlohmann::ordered_json& summary) const { (void)summary; }
+};
 
-  bool set_parameter(const std::string& key, double value) override {
-    if (!set_tuning(&params_, key, value)) return false;
-    if (action_) action_->set_params(params_);
-    // The constraint model's law reads params_ at every substep.
-    return true;
+/// model: none | analytical: the massless boom as an engine action.
+class AnalyticalRun final : public BoomRun {
+ public:
+  AnalyticalRun(const aar::boom::BoomSpec& spec, aar::PluginContext& ctx, bool loads_enabled)
+      : inputs_(ctx.inputs),
+        R_TB_TP_(aar::boom::R_TB_TP(spec.params.geometry)),
+        p_TB_pivot_m_(spec.params.geometry.p_TB_pivot_m),
+        action_(&ctx.ownship, &ctx.inputs.ownship, &ctx.inputs.tanker, spec, &ctx.events,
+                ctx.world.time_s(), loads_enabled),
+        registration_(ctx.world.register_action(&action_)) {
+    action_.add_columns(ctx.outputs);
   }
-
-  void write_summary(nlohmann::ordered_json& summary) const override {
-    summary["boom_loads_applied"] = loads_enabled_ && spec_.model != BoomModel::kNone;
-    driver_->write_summary(summary);
-    summary["boom_strike_detection"] = static_cast<bool>(collision_);
-    summary["boom_strikes"] = collision_ ? collision_->strikes().size() : 0;
-    if (collision_) {
-      summary["boom_receptacle_contacts"] = collision_->monitor().receptacle_contacts();
-      summary["boom_strike_distance_evaluations"] = collision_->distance_evaluations();
-      summary["boom_strike_narrow_phase_tests"] = collision_->narrow_phase_tests();
-    }
-    const aar::boom::BoomGeometry& g = params_.geometry;
-    summary["boom_geometry"] = {
-        {"nominal_elevation_rad", g.nominal_elevation_rad},
-        {"nominal_azimuth_rad", g.nominal_azimuth_rad},
-        {"length_full_m", g.full_length_m},
-        {"nominal_retraction_m", g.nominal_x_m},
-        {"telescope_travel_m", g.telescope_travel_m},
-        {"pivot_TB_m", {g.p_TB_pivot_m.x(), g.p_TB_pivot_m.y(), g.p_TB_pivot_m.z()}}};
-    if (spec_.mesh) {
-      // Absolute, so that `boomsim replay RUN_DIR` finds it from anywhere.
-      summary["assets"]["boom_mesh"] =
-          std::filesystem::absolute(spec_.mesh->file).lexically_normal().string();
-    }
-    if (spec_.model == BoomModel::kConstraint) {
-      summary["boom_joint_vs_shadow_exact_rms_rel"] = exact_rms_.to_json();
-      summary["boom_joint_vs_shadow_paper_rms_rel"] = paper_rms_.to_json();
-      summary["uarrsi_drift_max_m"] = max_drift_m_;
-    }
-  }
-
-  // aar::StepObserver: the strikes and time latched of the analytical/none models (the
-  // constraint model's substep callback does the same).
-  void after_substep(const aar::SubstepContext& ctx) override {
-    if (!action_) return;
-    // ctx.t_s is the end of the substep; the contacts are of its start state. The latch logic
-    // sees a strike at the next substep.
-    if (collision_ && collision_->check(ctx.t_s - ctx.dt_s)) driver_->report_boom_strike();
-    driver_->count_substep(action_->last().phase, ctx.dt_s);
+  aar::boom::LatchDriver& driver() override { return action_.driver(); }
+  const aar::boom::LatchDriver& driver() const override { return action_.driver(); }
+  LatchPhase phase() const override { return action_.last().phase; }
+  void set_params(const BoomParams& p) override { action_.set_params(p); }
+  // Its coordinates (at the UARRSI when latched, else nominal) on the tanker as it is now.
+  aar::boom::BoomPoseW pose() const override {
+    return aar::boom::pose_from_coordinates(inputs_.tanker, R_TB_TP_, p_TB_pivot_m_,
+                                            action_.last().coordinates);
   }
 
  private:
-  /// The boom's collision objects and strike monitor, when both the boom and the ownship have a
-  /// mesh (else no strike detection; summary.json says so).
-  void build_collision(aar::PluginContext& ctx) {
-    if (!spec_.mesh || ctx.ownship_shape == nullptr) return;
-    aar::boom::BoomStrikeParams sp;
-    sp.receptacle_radius_m = spec_.strike_receptacle_radius_m;
-    // One check in every n substeps (at least every substep).
-    const double per_check = 1.0 / (spec_.strike_check_rate_hz * world_.fixed_dt_s());
-    const int n = std::max(1, static_cast<int>(std::lround(per_check)));
-    collision_ = std::make_unique<aar::boom::BoomCollision>(
-        *spec_.mesh, ownship_, *ctx.ownship_shape, params_.geometry.p_OB_uarrsi_m, &events_, sp, n);
-    std::function<aar::boom::BoomPoseW()> pose;
-    if (action_) {
-      // The analytical boom: its coordinates (at the UARRSI when latched, else nominal) on the
-      // tanker as it is now.
-      pose = [this, inputs = &ctx.inputs, R_TB_TP = aar::boom::R_TB_TP(params_.geometry)] {
-        return aar::boom::pose_from_coordinates(
-            inputs->tanker, R_TB_TP, params_.geometry.p_TB_pivot_m, action_->last().coordinates);
-      };
-    } else {
-      pose = [this] {
-        const btRigidBody& tube = boom_->tube_body();
-        const btRigidBody& tel = boom_->telescope_body();
-        const aar::boom::BoomBodyParams& b = boom_->params().bodies;
-        aar::boom::BoomBodiesW w;
-        w.R_W_BM = aar::to_eigen_matrix(tube.getWorldTransform().getBasis());
-        w.p_W_tube_cg = aar::to_eigen(tube.getWorldTransform().getOrigin());
-        w.v_W_tube_cg = aar::to_eigen(tube.getLinearVelocity());
-        w.w_W_tube = aar::to_eigen(tube.getAngularVelocity());
-        w.p_W_telescope_cg = aar::to_eigen(tel.getWorldTransform().getOrigin());
-        w.v_W_telescope_cg = aar::to_eigen(tel.getLinearVelocity());
-        return aar::boom::pose_from_bodies(w, b.tube_length_m, b.telescope_length_m,
-                                           boom_->params().geometry.length_full_m);
-      };
-    }
-    collision_action_ = std::make_unique<BoomCollisionAction>(collision_.get(), std::move(pose));
-    registrations_.push_back(world_.register_action(collision_action_.get()));
-  }
+  const aar::StepInputs& inputs_;
+  aar::Mat3 R_TB_TP_;
+  Vec3 p_TB_pivot_m_;
+  aar::boom::AnalyticalBoomAction action_;
+  aar::Registration registration_;
+};
 
-  void build_constraint(aar::PluginContext& ctx) {
+/// model: constraint: the boom as Bullet bodies and joints driven by the analytical law, with the
+/// analytical model evaluated every latched substep on its state as a shadow.
+class ConstraintRun final : public BoomRun {
+ public:
+  ConstraintRun(const aar::boom::BoomSpec& spec, aar::PluginContext& ctx, bool loads_enabled)
+      : world_(ctx.world),
+        ownship_(ctx.ownship),
+        inputs_(ctx.inputs),
+        params_(spec.params),
+        rot_(aar::boom::geometry_rotations(params_.geometry)),
+        loads_enabled_(loads_enabled),
+        driver_(spec.disconnect_at_s, &ctx.events) {
+    if (ctx.tanker_path == nullptr) {
+      throw std::invalid_argument("the constraint boom needs the tanker's path");
+    }
     const aar::boom::BoomGeometry& g = params_.geometry;
-    const aar::boom::ConstraintBodySpec& b = spec_.constraint;
+    const aar::boom::ConstraintBodySpec& b = spec.constraint;
     aar::boom::ConstraintBoomParams cp;
     cp.geometry = aar::boom::constraint_geometry_of(g);
     cp.bodies.tube_mass_kg = b.tube_mass_kg;
@@ -326,8 +267,6 @@ class BoomPlugin final : public aar::PluginInstance, public aar::StepObserver {
     // tuning (spring_energy_J uses it).
     cp.tuning = params_.tuning;
     nominal_ = aar::boom::constraint_joint_state(g, aar::boom::free_coordinates(g));
-    constraint_driver_ = std::make_unique<aar::boom::LatchDriver>(spec_.disconnect_at_s, &events_);
-    driver_ = constraint_driver_.get();
     const aar::TankerPath* path = ctx.tanker_path;
     // ConstraintBoom adds its own kinematic tanker body, moved along the same path (the runner's
     // KinematicTanker, if any, is a separate body; nothing couples the two).
@@ -349,25 +288,47 @@ class BoomPlugin final : public aar::PluginInstance, public aar::StepObserver {
     });
     boom_->set_substep_callback(
         [this](const aar::boom::ConstraintBoomSubstep& s) { on_constraint_substep(s); });
-    if (spec_.initial == aar::boom::InitialLatch::kLatched) {
+    if (spec.initial == aar::boom::InitialLatch::kLatched) {
       const double t0 = world_.time_s();
       latch_.phase = LatchPhase::kLatched;
       // Starts in steady contact: the ramp is already complete (as in the analytical model).
       latch_.t_entered_s = latch_.t_latched_s = t0 - params_.tuning.t_rmp_s;
       if (loads_enabled_) boom_->latch(t0);
-      driver_->start_latched(t0);
+      driver_.start_latched(t0);
     }
     rec_.phase = latch_.phase;
-    add_constraint_columns(ctx.outputs);
+    add_columns(ctx.outputs);
   }
 
+  aar::boom::LatchDriver& driver() override { return driver_; }
+  const aar::boom::LatchDriver& driver() const override { return driver_; }
+  LatchPhase phase() const override { return rec_.phase; }
+  // The law reads params_ at every substep.
+  void set_params(const BoomParams& p) override { params_ = p; }
+  aar::boom::BoomPoseW pose() const override {
+    const btRigidBody& tube = boom_->tube_body();
+    const btRigidBody& tel = boom_->telescope_body();
+    const aar::boom::BoomBodyParams& b = boom_->params().bodies;
+    aar::boom::BoomBodiesW w;
+    w.R_W_BM = aar::to_eigen_matrix(tube.getWorldTransform().getBasis());
+    w.p_W_tube_cg = aar::to_eigen(tube.getWorldTransform().getOrigin());
+    w.v_W_tube_cg = aar::to_eigen(tube.getLinearVelocity());
+    w.w_W_tube = aar::to_eigen(tube.getAngularVelocity());
+    w.p_W_telescope_cg = aar::to_eigen(tel.getWorldTransform().getOrigin());
+    w.v_W_telescope_cg = aar::to_eigen(tel.getLinearVelocity());
+    return aar::boom::pose_from_bodies(w, b.tube_length_m, b.telescope_length_m,
+                                       boom_->params().geometry.length_full_m);
+  }
+  void write_summary(nlohmann::ordered_json& summary) const override {
+    summary["boom_joint_vs_shadow_exact_rms_rel"] = exact_rms_.to_json();
+    summary["boom_joint_vs_shadow_paper_rms_rel"] = paper_rms_.to_json();
+    summary["uarrsi_drift_max_m"] = max_drift_m_;
+  }
+
+ private:
   void on_constraint_substep(const aar::boom::ConstraintBoomSubstep& s) {
-    const double dt = world_.fixed_dt_s();
     const bool latched = latch_.phase == LatchPhase::kLatched;
-    // 0. Boom strikes in the contacts of this substep (of its start state): the latch logic sees
-    //    them at the start of the next substep.
-    if (collision_ && collision_->check(s.t_start_s)) driver_->report_boom_strike();
-    // 1. Record this substep: the driving loads (the joint) and the shadow on the same state
+    // Record this substep: the driving loads (the joint) and the shadow on the same state
     //    (written in place: the columns read rec_ only after the substep).
     ConstraintRecord& r = rec_;
     r = ConstraintRecord{};
@@ -400,7 +361,6 @@ class BoomPlugin final : public aar::PluginInstance, public aar::StepObserver {
     } else {
       r.coordinates = start_.q_a;  // of the substep's start state, s.joint
     }
-    driver_->count_substep(latch_.phase, dt);
   }
 
   /// The latch state machine at the start of a substep, on its start state (that of the end
@@ -411,7 +371,7 @@ class BoomPlugin final : public aar::PluginInstance, public aar::StepObserver {
     const double t_s = start.t_s;
     start_ = analytical_pose(start.joint);
     law_.ran = false;
-    const aar::boom::LatchDriver::Requests req = driver_->take(t_s, world_.fixed_dt_s());
+    const aar::boom::LatchDriver::Requests req = driver_.take(t_s, world_.fixed_dt_s());
     // The UARRSI from the substep's inputs (the ownship's state at its start).
     const aar::RigidBodyState& o = inputs_.ownship;
     const Vec3 r_W = o.R_W_OB * params_.geometry.p_OB_uarrsi_m;
@@ -452,7 +412,7 @@ class BoomPlugin final : public aar::PluginInstance, public aar::StepObserver {
         boom_->disconnect();
       }
       if (tr->to != LatchPhase::kLatched) boom_->set_command(nominal_);
-      driver_->record(*tr, in);
+      driver_.record(*tr, in);
     }
     if (latch_.phase == LatchPhase::kLatched && !boom_->latched()) {
       // forces.boom off: the boom follows the UARRSI under its hold controller instead.
@@ -464,7 +424,7 @@ class BoomPlugin final : public aar::PluginInstance, public aar::StepObserver {
     return aar::boom::analytical_pose(params_.geometry, rot_, s);
   }
 
-  void add_constraint_columns(aar::TimeSeries& ts) const {
+  void add_columns(aar::TimeSeries& ts) const {
     const ConstraintRecord* r = &rec_;
     aar::boom::AnalyticalBoomAction::add_shared_columns(
         ts, &r->coordinates, &r->F_OB_boom_N, &r->M_OB_boom_Nm, &r->F_rmp, &r->M_rmp, &r->phase);
@@ -491,17 +451,13 @@ class BoomPlugin final : public aar::PluginInstance, public aar::StepObserver {
   aar::World& world_;
   aar::RigidBody& ownship_;
   const aar::StepInputs& inputs_;  ///< this substep's inputs (filled before the boom's actions)
-  aar::EventLog& events_;
-  aar::boom::BoomSpec spec_;
-  BoomParams params_;  ///< the live parameters (set_parameter changes them)
-  /// geometry_rotations(params_.geometry); the geometry is fixed for the run (set_parameter
-  /// changes only the tuning).
+  BoomParams params_;              ///< the live parameters (set_params changes them)
+  /// geometry_rotations(params_.geometry); the geometry is fixed for the run (set_params changes
+  /// only the tuning).
   aar::boom::GeometryRotations rot_;
   bool loads_enabled_ = true;
-  std::unique_ptr<aar::boom::AnalyticalBoomAction> action_;  ///< none / analytical
-  std::unique_ptr<aar::boom::ConstraintBoom> boom_;          ///< constraint
-  std::unique_ptr<aar::boom::BoomCollision> collision_;      ///< strike detection (meshes)
-  std::unique_ptr<BoomCollisionAction> collision_action_;
+  aar::boom::LatchDriver driver_;
+  std::unique_ptr<aar::boom::ConstraintBoom> boom_;
   aar::boom::JointState nominal_;
   aar::boom::LatchState latch_;
   ConstraintRecord rec_;
@@ -512,10 +468,101 @@ class BoomPlugin final : public aar::PluginInstance, public aar::StepObserver {
     double F_rmp = 0.0;
     Vec3 F_TB_exact = Vec3::Zero();
   } law_;
-  std::unique_ptr<aar::boom::LatchDriver> constraint_driver_;  ///< constraint (else action_'s)
-  aar::boom::LatchDriver* driver_ = nullptr;                   ///< the model's latch driver
   RmsRel exact_rms_, paper_rms_;
   double max_drift_m_ = 0.0;
+};
+
+/// The boom plugin's instance: one BoomRun, the strike detection and the summary both share.
+class BoomPlugin final : public aar::PluginInstance, public aar::StepObserver {
+ public:
+  BoomPlugin(const BoomPluginModel& model, aar::PluginContext& ctx)
+      : world_(ctx.world),
+        spec_(model.spec()),
+        params_(spec_.params),
+        loads_enabled_(model.loads_enabled()) {
+    if (spec_.model == BoomModel::kConstraint) {
+      run_ = std::make_unique<ConstraintRun>(spec_, ctx, loads_enabled_);
+    } else {
+      run_ = std::make_unique<AnalyticalRun>(spec_, ctx, loads_enabled_);
+    }
+    build_collision(ctx);
+    registrations_.push_back(world_.register_observer(this));
+  }
+  // The registrations go first (declared last), then the run (ConstraintBoom unregisters itself
+  // and removes its bodies).
+  ~BoomPlugin() override = default;
+  bool command(std::string_view command, double t_s) override {
+    (void)t_s;  // takes effect at the next substep, like a scheduled disconnect
+    if (command != "disconnect") return false;
+    run_->driver().command_disconnect();
+    return true;
+  }
+
+  bool set_parameter(const std::string& key, double value) override {
+    if (!set_tuning(&params_, key, value)) return false;
+    run_->set_params(params_);
+    return true;
+  }
+
+  void write_summary(nlohmann::ordered_json& summary) const override {
+    summary["boom_loads_applied"] = loads_enabled_ && spec_.model != BoomModel::kNone;
+    run_->driver().write_summary(summary);
+    summary["boom_strike_detection"] = static_cast<bool>(collision_);
+    summary["boom_strikes"] = collision_ ? collision_->strikes().size() : 0;
+    if (collision_) {
+      summary["boom_receptacle_contacts"] = collision_->monitor().receptacle_contacts();
+      summary["boom_strike_distance_evaluations"] = collision_->distance_evaluations();
+      summary["boom_strike_narrow_phase_tests"] = collision_->narrow_phase_tests();
+    }
+    const aar::boom::BoomGeometry& g = params_.geometry;
+    summary["boom_geometry"] = {
+        {"nominal_elevation_rad", g.nominal_elevation_rad},
+        {"nominal_azimuth_rad", g.nominal_azimuth_rad},
+        {"length_full_m", g.full_length_m},
+        {"nominal_retraction_m", g.nominal_x_m},
+        {"telescope_travel_m", g.telescope_travel_m},
+        {"pivot_TB_m", {g.p_TB_pivot_m.x(), g.p_TB_pivot_m.y(), g.p_TB_pivot_m.z()}}};
+    if (spec_.mesh) {
+      // Absolute, so that `boomsim replay RUN_DIR` finds it from anywhere.
+      summary["assets"]["boom_mesh"] =
+          std::filesystem::absolute(spec_.mesh->file).lexically_normal().string();
+    }
+    run_->write_summary(summary);
+  }
+
+  // aar::StepObserver, after the run's own observers: the strikes in the substep's contacts (of
+  // its start state; the latch logic sees them at the start of the next substep) and the time
+  // latched, for both models.
+  void after_substep(const aar::SubstepContext& ctx) override {
+    if (collision_ && collision_->check(ctx.t_s - ctx.dt_s)) run_->driver().report_boom_strike();
+    run_->driver().count_substep(run_->phase(), ctx.dt_s);
+  }
+
+ private:
+  /// The boom's collision objects and strike monitor, when both the boom and the ownship have a
+  /// mesh (else no strike detection; summary.json says so).
+  void build_collision(aar::PluginContext& ctx) {
+    if (!spec_.mesh || ctx.ownship_shape == nullptr) return;
+    aar::boom::BoomStrikeParams sp;
+    sp.receptacle_radius_m = spec_.strike_receptacle_radius_m;
+    // One check in every n substeps (at least every substep).
+    const double per_check = 1.0 / (spec_.strike_check_rate_hz * world_.fixed_dt_s());
+    const int n = std::max(1, static_cast<int>(std::lround(per_check)));
+    collision_ = std::make_unique<aar::boom::BoomCollision>(
+        *spec_.mesh, ctx.ownship, *ctx.ownship_shape, params_.geometry.p_OB_uarrsi_m, &ctx.events,
+        sp, n);
+    collision_action_ = std::make_unique<BoomCollisionAction>(
+        collision_.get(), [run = run_.get()] { return run->pose(); });
+    registrations_.push_back(world_.register_action(collision_action_.get()));
+  }
+
+  aar::World& world_;
+  aar::boom::BoomSpec spec_;
+  BoomParams params_;  ///< the live parameters (set_parameter changes them)
+  bool loads_enabled_ = true;
+  std::unique_ptr<BoomRun> run_;                         ///< the model that runs
+  std::unique_ptr<aar::boom::BoomCollision> collision_;  ///< strike detection (meshes)
+  std::unique_ptr<BoomCollisionAction> collision_action_;
   /// This instance's actions and observer in the World, removed when it goes (declared last, so
   /// before what they point to).
   std::vector<aar::Registration> registrations_;
