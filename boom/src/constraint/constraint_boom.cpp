@@ -130,6 +130,9 @@ ConstraintBoom::ConstraintBoom(World& world, const ConstraintBoomParams& params,
   bw.addRigidBody(tanker_.get(), btBroadphaseProxy::KinematicFilter, 0);
   bw.addRigidBody(tube_.get(), btBroadphaseProxy::DefaultFilter, 0);
   bw.addRigidBody(telescope_.get(), btBroadphaseProxy::DefaultFilter, 0);
+  // Built with zero damping and without Bullet's additional damping (make_body).
+  world_.note_no_additional_damping(tube_.get());
+  world_.note_no_additional_damping(telescope_.get());
 
   // Gimbal: the tube's end at the pivot, the pitch axis y_TB fixed in the tanker orthogonal to the
   // yaw axis z_BM fixed in the tube (boom_joints.hpp).

@@ -84,11 +84,15 @@ RigidBody& World::add_body(std::unique_ptr<RigidBody> body, bool collides) {
     world_->addRigidBody(&body->bullet(), btBroadphaseProxy::DefaultFilter, 0);
   }
   // addRigidBody overwrites the body's gravity with the world's: that is what we want here.
-  if (auto* lean = dynamic_cast<LeanDynamicsWorld*>(world_.get())) {
-    lean->note_no_additional_damping(&body->bullet());  // aar::RigidBody never turns it on
-  }
+  note_no_additional_damping(&body->bullet());  // aar::RigidBody never turns it on
   bodies_.push_back(std::move(body));
   return *bodies_.back();
+}
+
+void World::note_no_additional_damping(const btRigidBody* body) {
+  if (auto* lean = dynamic_cast<LeanDynamicsWorld*>(world_.get())) {
+    lean->note_no_additional_damping(body);
+  }
 }
 
 void World::add_action(Action* action) {

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <utility>
 
 #include "aar/dynamics/bullet_conversions.hpp"
 #include "support/bullet_bits.hpp"
@@ -140,9 +141,11 @@ TEST(World, ADampedBodyIsDampedExactlyAsInBulletsOwnWorld) {
 }
 
 // A body the World did not build (as the constraint boom's) is damped as Bullet does it, with or
-// without Bullet's "additional damping" (which scales slow velocities by 0.005 every substep).
+// without Bullet's "additional damping" (which scales slow velocities by 0.005 every substep);
+// noted as built without it (note_no_additional_damping), its zero damping is skipped, to the bit.
 TEST(World, AdditionalDampingIsAppliedAsInBulletsOwnWorld) {
-  for (const bool additional : {false, true}) {
+  for (const auto& [additional, noted] :
+       {std::pair{false, false}, std::pair{true, false}, std::pair{false, true}}) {
     btSphereShape shape(1.0);
     auto make = [&] {
       btRigidBody::btRigidBodyConstructionInfo ci(500.0, nullptr, &shape, btVector3(80, 90, 100));
@@ -159,6 +162,7 @@ TEST(World, AdditionalDampingIsAppliedAsInBulletsOwnWorld) {
     World world(wp);
     auto ours = make();
     world.bullet().addRigidBody(ours.get(), btBroadphaseProxy::DefaultFilter, 0);
+    if (noted) world.note_no_additional_damping(ours.get());
     btDefaultCollisionConfiguration config;
     btCollisionDispatcher dispatcher(&config);
     btDbvtBroadphase broadphase;

@@ -79,6 +79,11 @@ class World {
   /// Adds a dynamic rigid body to the world (collision filtered out unless `collides`).
   RigidBody& add_body(std::unique_ptr<RigidBody> body, bool collides = false);
 
+  /// Tells the World that `body`, which its caller added to bullet() itself, was built without
+  /// Bullet's additional damping (btRigidBodyConstructionInfo's default): while its damping is
+  /// zero, Bullet's damping of it multiplies by exactly 1, and the World skips it, as for its own.
+  void note_no_additional_damping(const btRigidBody* body);
+
   /// Registers a force contributor; actions run in the order they were added. Not owned.
   void add_action(Action* action);
   void remove_action(Action* action);
