@@ -367,6 +367,11 @@ void Simulation::build_ownship(const AircraftParams& aircraft) {
                                         : "the tanker has no mesh (tanker.mesh)"));
   }
   ownship_->schedule = control_schedule(spec_.events);
+  // The inputs as the first substep will find them, for whatever reads them before it runs.
+  inputs_.t_s = world_->time_s();
+  inputs_.dt_s = world_->fixed_dt_s();
+  inputs_.ownship = body_->state();
+  inputs_.tanker = T0;
   if (boom_model_) {
     // Created once the ownship sits at its start: the constraint boom builds its bodies and
     // joints around the ownship as it finds it. Its columns follow ours (t_s leads).
