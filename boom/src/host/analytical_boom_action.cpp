@@ -17,9 +17,8 @@ OwnshipKinematics to_kinematics(const aar::RigidBodyState& s) {
 namespace {
 /// model: none has no boom loads, so the nozzle-load disconnect must not fire on the loads the
 /// analytical model would have computed.
-BoomParams params_for(const BoomSpec& spec) {
-  BoomParams p = spec.params;
-  if (spec.model == BoomModel::kNone) {
+BoomParams params_for(BoomParams p, bool loads_model) {
+  if (!loads_model) {
     p.latch.nozzle_load_limit_N = std::numeric_limits<double>::max();
   }
   return p;
@@ -34,7 +33,7 @@ AnalyticalBoomAction::AnalyticalBoomAction(aar::RigidBody* ownship,
     : ownship_(ownship),
       ownship_now_(ownship_now),
       tanker_now_(tanker_now),
-      model_(params_for(spec)),
+      model_(params_for(spec.params, spec.model != BoomModel::kNone)),
       driver_(spec.disconnect_at_s, events),
       loads_model_(spec.model != BoomModel::kNone),
       apply_loads_(apply_loads) {
@@ -43,6 +42,10 @@ AnalyticalBoomAction::AnalyticalBoomAction(aar::RigidBody* ownship,
     driver_.start_latched(t_start_s);
   }
   last_.phase = model_.latch().phase;
+}
+
+void AnalyticalBoomAction::set_params(const BoomParams& p) {
+  model_.set_params(params_for(p, loads_model_));
 }
 
 void AnalyticalBoomAction::apply(const aar::SubstepContext& ctx) {

@@ -92,5 +92,35 @@ TEST(AnalyticalBoomAction, EventsCarryTimeAndCause) {
   EXPECT_NE(events.events()[2].details.find("from latched"), std::string::npos);
 }
 
+// model: none computes no loads, so the nozzle-load limit never disconnects it: not at the start,
+// and not after a run-time parameter change either (which hands in the section's limit again).
+TEST(AnalyticalBoomAction, ModelNoneNeverDisconnectsOnNozzleLoadEvenAfterAParameterChange) {
+  BoomSpec spec;
+  spec.model = BoomModel::kNone;
+  spec.initial = InitialLatch::kLatched;
+  spec.params.latch.nozzle_load_limit_N = 1.0;  // far below what the spring would carry
+  const BoomGeometry& g = spec.params.geometry;
+  const OwnshipKinematics o = test::ownship_with_uarrsi_at(g, p_TP_nozzle(g, 0.05, 0.08, 3.0));
+  RigidBodyState s0;
+  s0.p_W_m = o.p_W_m;
+  World world({1.0 / 240.0, 0.0});
+  RigidBody& body =
+      world.add_body(std::make_unique<RigidBody>(aar::test::e7a_reference_mass(), s0));
+  EventLog events;
+  aar::BodyStateReader boom_state(&body);
+  const aar::TankerState boom_tanker{};
+  AnalyticalBoomAction boom(&body, &boom_state.state, &boom_tanker, spec, &events);
+  world.add_action(&boom_state);
+  world.add_action(&boom);
+  world.step_substeps(2);
+  BoomParams changed = spec.params;
+  changed.tuning.K_x_N_per_m = 4.0e3;
+  boom.set_params(changed);
+  world.step_substeps(2);
+  EXPECT_EQ(events.count("disconnect"), 0);
+  EXPECT_EQ(boom.last().phase, LatchPhase::kLatched);
+  EXPECT_EQ(boom.last().F_OB_applied_N.norm(), 0.0);
+}
+
 }  // namespace
 }  // namespace aar::boom

@@ -41,7 +41,8 @@ class AnalyticalBoomAction final : public aar::Action {
   const BoomStep& last() const { return last_; }
   const AnalyticalBoom& model() const { return model_; }
   /// New parameters from the next substep (latch state kept); throws std::invalid_argument.
-  void set_params(const BoomParams& p) { model_.set_params(p); }
+  /// With model: none the nozzle-load limit stays off, as at construction.
+  void set_params(const BoomParams& p);
 
   /// Adds the boom's output columns (boom_theta_rad ... M_rmp, state) to `ts`.
   void add_columns(aar::TimeSeries& ts) const;
