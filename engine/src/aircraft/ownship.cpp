@@ -49,6 +49,10 @@ Wrench Ownship::step(const SubstepContext& ctx, const RigidBodyState& body,
   in.height_agl_m = -body.p_W_m.z() - ground_altitude_m;
   const AeroState air = air_data(in.body, in.airflow);
   Wrench total;
+  const auto add = [&total](const Wrench& w) {
+    total.F_OB_N += w.F_OB_N;
+    total.M_OB_Nm += w.M_OB_Nm;
+  };
   AeroState free_air;
   if (forces.aero) {
     // alpha-dot by a backward difference over the last substep (the air data include the wake).
@@ -58,25 +62,19 @@ Wrench Ownship::step(const SubstepContext& ctx, const RigidBodyState& body,
   }
   in.alpha_dot_radps = alpha_dot_;
   if (forces.aero) {
-    const Wrench w = aero_loads(p_, in, air, &last_air_);
-    total.F_OB_N += w.F_OB_N;
-    total.M_OB_Nm += w.M_OB_Nm;
+    add(aero_loads(p_, in, air, &last_air_));
     free_air = last_air_;
     note_aero_range(ctx.t_s);
   }
   if (forces.engines) {
-    const Wrench w = engine_loads(p_, in, air, &last_thrust_);
-    total.F_OB_N += w.F_OB_N;
-    total.M_OB_Nm += w.M_OB_Nm;
+    add(engine_loads(p_, in, air, &last_thrust_));
     // The spool state for the next substep (exact first-order lag over dt).
     advance_spool(p_.engine, controls_.throttle, ctx.dt_s, &engines_);
   }
   if (forces.ground_effect) {
     // The free-air lift the aero found (worked out here when the aero is off).
     if (!forces.aero) aero_loads(p_, in, air, &free_air);
-    const Wrench w = ground_effect_loads(p_, in, free_air, &last_ge_);
-    total.F_OB_N += w.F_OB_N;
-    total.M_OB_Nm += w.M_OB_Nm;
+    add(ground_effect_loads(p_, in, free_air, &last_ge_));
   }
   return total;
 }

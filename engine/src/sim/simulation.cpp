@@ -84,8 +84,7 @@ class Simulation::EventFirer final : public Action {
         s_->events_.add(t, "parameter_change", e.set_key, "value=" + format_double(e.set_value));
         if (s_->boom_) {
           try {
-            s_->boom_->set_parameter(e.set_key.substr(s_->boom_library_->name().size() + 1),
-                                     e.set_value);
+            s_->boom_->set_parameter(s_->plugin_key(e.set_key), e.set_value);
           } catch (const std::invalid_argument& bad) {
             throw InputError(e.where, e.set_key + ": " + bad.what());
           }
@@ -191,7 +190,6 @@ void Simulation::load_boom_model(const AircraftParams& aircraft) {
   // A parameter change names one of the parameters the boom declares tunable, and the boom takes
   // the changes in their order: refused here, before anything runs, with the message it would
   // have when fired.
-  const std::string prefix = boom_library_->name() + ".";
   std::vector<std::string> tunable;
   for (const ParameterInfo& p : boom_model_->parameters()) {
     if (p.tunable) tunable.push_back(p.key);
@@ -200,12 +198,11 @@ void Simulation::load_boom_model(const AircraftParams& aircraft) {
   std::vector<const ScenarioEvent*> change_events;
   for (const auto& e : spec_.events) {
     if (e.kind != ScenarioEvent::Kind::kSet) continue;
-    const std::string key =
-        e.set_key.rfind(prefix, 0) == 0 ? e.set_key.substr(prefix.size()) : std::string();
+    const std::string key = plugin_key(e.set_key);
     if (key.empty() || std::find(tunable.begin(), tunable.end(), key) == tunable.end()) {
       std::string list;
       for (const auto& k : tunable) {
-        list += " " + prefix + k;
+        list += " " + boom_library_->name() + "." + k;
       }
       throw InputError(e.where, "events.set.key", "'" + e.set_key + "'",
                        "one of the " + boom_library_->name() + "'s run-time parameters:" + list);
@@ -217,6 +214,11 @@ void Simulation::load_boom_model(const AircraftParams& aircraft) {
     const ScenarioEvent& e = *change_events.at(refused->first);
     throw InputError(e.where, e.set_key + ": " + refused->second);
   }
+}
+
+std::string Simulation::plugin_key(const std::string& scenario_key) const {
+  const std::string prefix = boom_library_->name() + ".";
+  return scenario_key.rfind(prefix, 0) == 0 ? scenario_key.substr(prefix.size()) : std::string();
 }
 
 Simulation::~Simulation() {
@@ -235,11 +237,6 @@ TankerState Simulation::tanker_now() const {
 
 std::optional<Vec3> Simulation::contact_point_TB() const {
   return p_TB_contact_;
-}
-
-std::optional<std::string> Simulation::boom_model() const {
-  if (!boom_model_) return std::nullopt;
-  return boom_model_->model_name();
 }
 
 void Simulation::build_ownship(const AircraftParams& aircraft) {

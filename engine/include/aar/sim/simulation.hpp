@@ -56,8 +56,6 @@ class Simulation {
   EventLog& events() { return events_; }
   const EventLog& events() const { return events_; }
   const ScenarioSpec& spec() const { return spec_; }
-  /// The boom model in force, as the boom names it; nullopt without a boom section.
-  std::optional<std::string> boom_model() const;
   /// The ownship's rigid body (the skeleton's lone body too).
   RigidBody& body() { return *body_; }
   /// The boom's nominal contact point [m, TB from the tanker CG], as the boom's model gives it;
@@ -82,6 +80,9 @@ class Simulation {
   /// checks the scenario's parameter changes against what it declares.
   void load_boom_model(const AircraftParams& aircraft);
   void build_ownship(const AircraftParams& aircraft);
+  /// A scenario key of the boom plugin's section ("boom.K_x_N_per_m") as the plugin spells it
+  /// ("K_x_N_per_m"); "" for a key outside its section.
+  std::string plugin_key(const std::string& scenario_key) const;
   void add_columns();
   TankerState tanker_now() const;
 
