@@ -13,6 +13,30 @@
 namespace aar::boom {
 namespace {
 
+// The boom action on an ownship at rest behind a tanker at rest at the origin (W = TB), the
+// UARRSI where the nominal boom's nozzle would be at (theta, psi, x), the state read for it at
+// every substep as the Simulation does.
+struct BoomOnOwnship {
+  BoomOnOwnship(const BoomSpec& spec, double theta, double psi, double x, EventLog* events)
+      : body(world.add_body(std::make_unique<RigidBody>(
+            aar::test::e7a_reference_mass(), start(spec.params.geometry, theta, psi, x)))),
+        state(&body),
+        boom(&body, &state.state, &tanker, spec, events) {
+    world.add_action(&state);
+    world.add_action(&boom);
+  }
+  static RigidBodyState start(const BoomGeometry& g, double theta, double psi, double x) {
+    RigidBodyState s0;
+    s0.p_W_m = test::ownship_with_uarrsi_at(g, p_TP_nozzle(g, theta, psi, x)).p_W_m;
+    return s0;
+  }
+  World world{WorldParams{1.0 / 240.0, 0.0}};
+  RigidBody& body;
+  aar::BodyStateReader state;
+  const aar::TankerState tanker{};
+  AnalyticalBoomAction boom;
+};
+
 // One substep from rest, off the nominal point so all three springs load. Returns the change of
 // body rates and of CG velocity, and the boom step used.
 struct Kick {
@@ -25,20 +49,9 @@ Kick one_substep(MomentModel model) {
   spec.params.tuning.K_rtheta_Nm_per_rad = 4e5;
   spec.params.tuning.K_rpsi_Nm_per_rad = 6e5;
   spec.params.options.moment_model = model;
-  const BoomGeometry& g = spec.params.geometry;
-  const OwnshipKinematics o = test::ownship_with_uarrsi_at(g, p_TP_nozzle(g, 0.05, 0.08, 3.0));
-  RigidBodyState s0;
-  s0.p_W_m = o.p_W_m;
-  World world({1.0 / 240.0, 0.0});
-  RigidBody& body =
-      world.add_body(std::make_unique<RigidBody>(aar::test::e7a_reference_mass(), s0));
-  aar::BodyStateReader boom_state(&body);
-  const aar::TankerState boom_tanker{};
-  AnalyticalBoomAction boom(&body, &boom_state.state, &boom_tanker, spec, nullptr);
-  world.add_action(&boom_state);
-  world.add_action(&boom);
-  world.step_substeps(1);
-  return {body.w_OB(), body.v_W(), boom.last()};
+  BoomOnOwnship b(spec, 0.05, 0.08, 3.0, nullptr);
+  b.world.step_substeps(1);
+  return {b.body.w_OB(), b.body.v_W(), b.boom.last()};
 }
 
 TEST(AnalyticalBoomAction, OwnshipGetsThePaperMomentWhenAskedFor) {
@@ -65,20 +78,9 @@ TEST(AnalyticalBoomAction, OwnshipGetsThePaperMomentWhenAskedFor) {
 TEST(AnalyticalBoomAction, EventsCarryTimeAndCause) {
   BoomSpec spec;
   spec.disconnect_at_s = {1.0};
-  const BoomGeometry& g = spec.params.geometry;
-  const OwnshipKinematics o = test::ownship_with_uarrsi_at(g, p_TP_nozzle(g, 0, 0, g.nominal_x_m));
-  RigidBodyState s0;
-  s0.p_W_m = o.p_W_m;
-  World world({1.0 / 240.0, 0.0});
-  RigidBody& body =
-      world.add_body(std::make_unique<RigidBody>(aar::test::e7a_reference_mass(), s0));
   EventLog events;
-  aar::BodyStateReader boom_state(&body);
-  const aar::TankerState boom_tanker{};
-  AnalyticalBoomAction boom(&body, &boom_state.state, &boom_tanker, spec, &events);
-  world.add_action(&boom_state);
-  world.add_action(&boom);
-  world.step(1.5);
+  BoomOnOwnship b(spec, 0, 0, spec.params.geometry.nominal_x_m, &events);
+  b.world.step(1.5);
   ASSERT_EQ(events.events().size(), 3u);
   EXPECT_EQ(events.events()[0].event, "contact");
   EXPECT_EQ(events.events()[0].cause, "capture");
@@ -99,27 +101,16 @@ TEST(AnalyticalBoomAction, ModelNoneNeverDisconnectsOnNozzleLoadEvenAfterAParame
   spec.model = BoomModel::kNone;
   spec.initial = InitialLatch::kLatched;
   spec.params.latch.nozzle_load_limit_N = 1.0;  // far below what the spring would carry
-  const BoomGeometry& g = spec.params.geometry;
-  const OwnshipKinematics o = test::ownship_with_uarrsi_at(g, p_TP_nozzle(g, 0.05, 0.08, 3.0));
-  RigidBodyState s0;
-  s0.p_W_m = o.p_W_m;
-  World world({1.0 / 240.0, 0.0});
-  RigidBody& body =
-      world.add_body(std::make_unique<RigidBody>(aar::test::e7a_reference_mass(), s0));
   EventLog events;
-  aar::BodyStateReader boom_state(&body);
-  const aar::TankerState boom_tanker{};
-  AnalyticalBoomAction boom(&body, &boom_state.state, &boom_tanker, spec, &events);
-  world.add_action(&boom_state);
-  world.add_action(&boom);
-  world.step_substeps(2);
+  BoomOnOwnship b(spec, 0.05, 0.08, 3.0, &events);
+  b.world.step_substeps(2);
   BoomParams changed = spec.params;
   changed.tuning.K_x_N_per_m = 4.0e3;
-  boom.set_params(changed);
-  world.step_substeps(2);
+  b.boom.set_params(changed);
+  b.world.step_substeps(2);
   EXPECT_EQ(events.count("disconnect"), 0);
-  EXPECT_EQ(boom.last().phase, LatchPhase::kLatched);
-  EXPECT_EQ(boom.last().F_OB_applied_N.norm(), 0.0);
+  EXPECT_EQ(b.boom.last().phase, LatchPhase::kLatched);
+  EXPECT_EQ(b.boom.last().F_OB_applied_N.norm(), 0.0);
 }
 
 }  // namespace
