@@ -14,7 +14,7 @@
 #include "aar/assets/mesh_collision.hpp"
 #include "aar/boom/host/boom_mesh.hpp"
 #include "aar/boom/host/boom_strike.hpp"
-#include "aar/boom/model/boom_pose.hpp"
+#include "aar/boom/model/boom_kinematics.hpp"
 #include "aar/dynamics/bullet_conversions.hpp"
 #include "aar/dynamics/world.hpp"
 
@@ -102,8 +102,12 @@ void BM_SubstepWithStrikeMonitor(benchmark::State& state) {
   const double e = 30.0 * std::numbers::pi / 180.0, x = 2.5;
   const Vec3 offsets[] = {Vec3::Zero(), Vec3(0, 0, -3.0), Vec3(0, 0, -500.0)};
   const Vec3 p_W_nozzle = ownship_geometry(own).p_OB_uarrsi + offsets[state.range(0)];
-  const Vec3 pivot = p_W_nozzle - p_TB_nozzle_from_pivot(e, 0.0, bg.length_full_m - x);
-  const Mat3 R = R_TB_BB(e, 0.0);
+  aar::boom::BoomGeometry gimbal;
+  gimbal.nominal_elevation_rad = e;
+  gimbal.full_length_m = bg.length_full_m;
+  gimbal.p_TB_pivot_m = Vec3::Zero();
+  const Vec3 pivot = p_W_nozzle - aar::boom::p_TB_nozzle(gimbal, 0.0, 0.0, x);
+  const Mat3 R = aar::boom::R_TB_TR(gimbal, 0.0, 0.0);
   tube.setWorldTransform(to_bt_transform(R, pivot));
   tele.setWorldTransform(to_bt_transform(R, pivot + R * (bg.p_BB_telescope_root + Vec3(x, 0, 0))));
   nozzle.setWorldTransform(tele.getWorldTransform());

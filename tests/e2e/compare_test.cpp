@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <filesystem>
+#include <vector>
 
 #include "support/test_support.hpp"
 
@@ -43,6 +45,33 @@ TEST(Compare, AnalyticalAgainstConstraintOnALatchedHold) {
   EXPECT_LT(j["trajectory_divergence_max_m"].get<double>(), 0.01);
   EXPECT_TRUE(fs::exists(tmp / "cmp" / "analytical" / "timeseries.csv"));
   EXPECT_TRUE(fs::exists(tmp / "cmp" / "constraint" / "timeseries.csv"));
+}
+
+// A boom turned to the side (nominal azimuth -6 deg): the constraint boom's gimbal pitches about
+// the turned boom's own lateral axis, as the analytical boom's does, and the two agree as they do
+// straight aft, now with a lateral load on the receiver.
+TEST(Compare, BothModelsAgreeOnABoomTurnedToTheSide) {
+  TempDir tmp;
+  const auto r =
+      run_boomsim("compare " + source_path("scenarios/latched_hold.yaml").string() +
+                  " --set simulation.duration_s=20 --set boom.geometry.nominal_azimuth_deg=-6"
+                  " --quiet --out " +
+                  (tmp / "cmp").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto j = nlohmann::json::parse(read_file(tmp / "cmp" / "compare.json"));
+  for (const char* axis : {"x", "y", "z"}) {
+    EXPECT_LT(j["force_rel_rms"][axis].get<double>(), 1e-3) << axis;
+  }
+  EXPECT_LT(j["uarrsi_drift_max_m"].get<double>(), 1e-5);
+  EXPECT_LT(j["trajectory_divergence_max_m"].get<double>(), 0.01);
+  // Not vacuous: the turned boom pushes the receiver sideways by hundreds of newtons.
+  const CsvColumns c =
+      parse_timeseries_csv(read_file(tmp / "cmp" / "analytical" / "timeseries.csv"));
+  const std::vector<double>& F_y = c.columns.at("F_OB_boom_y_N");
+  ASSERT_FALSE(F_y.empty());
+  double sum2 = 0.0;
+  for (double f : F_y) sum2 += f * f;
+  EXPECT_GT(std::sqrt(sum2 / static_cast<double>(F_y.size())), 200.0);
 }
 
 }  // namespace

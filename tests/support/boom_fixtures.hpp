@@ -26,6 +26,19 @@ inline OwnshipKinematics ownship_with_uarrsi_at(const BoomGeometry& g, const Vec
   return o;
 }
 
+/// The boom's attitude R_TB_TR (= the mesh's BB axes) with the nominal angles e [rad, below the
+/// tanker's horizontal] and a [rad, + right] and zero coordinates (boom_kinematics.hpp).
+inline Mat3 nominal_attitude_TB(double e, double a) {
+  BoomGeometry g;
+  g.nominal_elevation_rad = e;
+  g.nominal_azimuth_rad = a;
+  return R_TB_TR(g, 0.0, 0.0);
+}
+/// The nozzle from the pivot [m, TB] of that boom L [m] long.
+inline Vec3 nominal_nozzle_from_pivot_TB(double e, double a, double L) {
+  return nominal_attitude_TB(e, a) * Vec3(-L, 0.0, 0.0);
+}
+
 /// Parameters with all six spring/damper constants zero (set the one under test).
 inline BoomParams no_springs_or_dampers() {
   BoomParams p;

@@ -11,6 +11,7 @@
 //   scene.world.step_substeps(240);
 //   scene.monitor: per-substep wake changes and the table's bound on them.
 
+#include <cmath>
 #include <memory>
 #include <vector>
 
@@ -28,6 +29,12 @@ namespace aar::test {
 /// Receiver CG at contact [m] from the tanker CG, tanker body axes (docs/references.md §4.3).
 inline Vec3 reference_contact_p_TB() {
   return Vec3(-47.9, 0.0, 9.3);
+}
+/// The nominal contact point [m from the tanker CG, TB]: the nozzle of the boom at its pivot
+/// (-24.5, 0, 0), 30 deg below the tanker's horizontal, 14.5 m long (docs/references.md §6):
+/// 12.557 m aft of the pivot and 7.25 m below it.
+inline Vec3 reference_nozzle_p_TB() {
+  return Vec3(-24.5 - 14.5 * std::sqrt(3.0) / 2.0, 0.0, 14.5 / 2.0);
 }
 /// The reference tanker's path: straight and level, FL250, 280 KCAS (TAS from ISA), north.
 TankerPathParams reference_tanker_path();

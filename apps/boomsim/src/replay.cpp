@@ -21,7 +21,7 @@
 
 #include "aar/assets/mesh_asset.hpp"
 #include "aar/boom/host/boom_mesh.hpp"
-#include "aar/boom/model/boom_pose.hpp"
+#include "aar/boom/model/boom_kinematics.hpp"
 #include "aar/core/frames.hpp"
 #include "aar/io/input_error.hpp"
 #include "aar/io/number_text.hpp"
@@ -328,7 +328,11 @@ Track read_track(const fs::path& run_dir, const nlohmann::json& summary, const S
     *notes +=
         label + "t_s starts at " + format_double(t_first) + ": key times shifted to start at 0\n";
   }
-  const Mat3 R_TB_BB_nominal = R_TB_BB_from_boom_coordinates(elev0, az0, 0.0, 0.0);
+  // The boom's nominal angles; the mesh's BB axes are the boom's TR axes (boom_kinematics.hpp).
+  aar::boom::BoomGeometry nominal_boom;
+  nominal_boom.nominal_elevation_rad = elev0;
+  nominal_boom.nominal_azimuth_rad = az0;
+  const Mat3 R_TB_BB_nominal = aar::boom::R_TB_TP(nominal_boom);
   for (std::size_t r = 0; r < tab.rows.size(); ++r) {
     const auto& row = tab.rows[r];
     auto v = [&](int c, double fallback) {
@@ -362,7 +366,7 @@ Track read_track(const fs::path& run_dir, const nlohmann::json& summary, const S
     k.R_W_TB.push_back(R_W_TB);
     k.p_W_own.push_back(p_W_o);
     k.R_W_OB.push_back(R_W_OB);
-    k.R_TB_BB.push_back(R_TB_BB_from_boom_coordinates(elev0, az0, theta_b, psi_b));
+    k.R_TB_BB.push_back(aar::boom::R_TB_TR(nominal_boom, theta_b, psi_b));
     k.p_BB_tele.push_back(bg.p_BB_telescope_root + Vec3(x, 0, 0));
   }
   return k;

@@ -86,16 +86,17 @@ ConstraintBoom::ConstraintBoom(World& world, const ConstraintBoomParams& params,
                                const JointState& initial)
     : world_(world),
       params_(params),
+      rot_(geometry_rotations(params.geometry)),
       tanker_path_(std::move(tanker)),
       ownship_(ownship),
       p_OB_uarrsi_(p_OB_uarrsi_m),
       command_(initial) {
   const BoomBodyParams& bp = params_.bodies;
-  const ConstraintBoomGeometry& g = params_.geometry;
+  const BoomGeometry& g = params_.geometry;
   require(bp.tube_mass_kg > 0 && bp.telescope_mass_kg > 0, "boom body masses must be > 0");
   require(bp.tube_length_m > 0 && bp.telescope_length_m > 0 && bp.radius_m > 0,
           "boom body lengths and radius must be > 0");
-  require(g.length_full_m > bp.telescope_length_m * 0.5,
+  require(g.full_length_m > bp.telescope_length_m * 0.5,
           "full length must exceed half the telescope length");
   require(params_.hold.omega_n_radps > 0 && params_.hold.zeta > 0,
           "hold controller omega_n and zeta must be > 0");
@@ -134,11 +135,11 @@ ConstraintBoom::ConstraintBoom(World& world, const ConstraintBoomParams& params,
   world_.note_no_additional_damping(tube_.get());
   world_.note_no_additional_damping(telescope_.get());
 
-  // Gimbal: the tube's end at the pivot, the pitch axis y_TB fixed in the tanker orthogonal to the
-  // yaw axis z_BM fixed in the tube (boom_joints.hpp).
+  // Gimbal: the tube's end at the pivot, the pitch axis (TP's y) fixed in the tanker orthogonal to
+  // the yaw axis z_BM fixed in the tube (boom_joints.hpp).
   gimbal_ = std::make_unique<GimbalJoint>(*tanker_, *tube_, to_bt(g.p_TB_pivot_m),
                                           btVector3(-0.5 * bp.tube_length_m, 0, 0),
-                                          btVector3(0, 1, 0), btVector3(0, 0, 1));
+                                          to_bt(pitch_axis_TB(g)), btVector3(0, 0, 1));
   bw.addConstraint(gimbal_.get(), true);
 
   // Telescope: slides along x of the tube (BM at each CG), no rotation relative to it.
@@ -189,19 +190,19 @@ ConstraintBoom::TankerFrame ConstraintBoom::tanker_frame() const {
 }
 
 void ConstraintBoom::place_boom(const JointState& s, const TankerFrame& tf) {
-  const ConstraintBoomGeometry& g = params_.geometry;
+  const BoomGeometry& g = params_.geometry;
   const BoomBodyParams& bp = params_.bodies;
   const Mat3 R_TB_BM_0 = R_TB_BM(g, s.theta_rad, s.psi_rad);
   const Mat3 R_W_BM = tf.R_W_TB * R_TB_BM_0;
   const Vec3 u_W = R_W_BM.col(0);
   const Vec3 r_pivot = tf.R_W_TB * g.p_TB_pivot_m;
   const Vec3 p_W_pivot = tf.p_W + r_pivot;
-  const double d_b = g.length_full_m - s.x_m;
+  const double d_b = g.full_length_m - s.x_m;
   const Vec3 r_tube = 0.5 * bp.tube_length_m * u_W;
   const Vec3 r_tel = (d_b - 0.5 * bp.telescope_length_m) * u_W;
   const Vec3 w_T = tf.w_W;
   const Vec3 w_rel =
-      tf.R_W_TB * (s.theta_dot_radps * Vec3::UnitY() - s.psi_dot_radps * R_TB_BM_0.col(2));
+      tf.R_W_TB * (s.theta_dot_radps * rot_.R_TB_TP.col(1) - s.psi_dot_radps * R_TB_BM_0.col(2));
   auto put = [&](btRigidBody& b, const Vec3& r, const Vec3& v_slide) {
     const btTransform tr = to_bt_transform(R_W_BM, p_W_pivot + r);
     b.setCenterOfMassTransform(tr);
@@ -243,7 +244,7 @@ JointState ConstraintBoom::joint_state_in(const TankerFrame& tf, Vec3* p_W_nozzl
   if (v_W_nozzle_out != nullptr) *v_W_nozzle_out = v_noz;
   const Vec3 w_rel_W = to_eigen(tube_->getAngularVelocity()) - w_T;
   const Vec3 v_rel_W = v_noz - chord_velocity(v_T, w_T, p_noz - p_T, world_.fixed_dt_s());
-  return joint_state_from_boom(params_.geometry, R_W_TB.transpose() * R_W_BM,
+  return joint_state_from_boom(params_.geometry, rot_, R_W_TB.transpose() * R_W_BM,
                                R_W_TB.transpose() * (p_noz - p_T), R_W_TB.transpose() * w_rel_W,
                                R_W_TB.transpose() * v_rel_W);
 }
@@ -254,7 +255,7 @@ JointState ConstraintBoom::uarrsi_coordinates() const {
   const Vec3 p = ownship_.p_W_point(p_OB_uarrsi_);
   const Vec3 v = chord_velocity(ownship_.v_W(), to_eigen(ownship_.bullet().getAngularVelocity()),
                                 p - ownship_.p_W(), h);
-  return joint_state_of_point(params_.geometry, R_W_TB.transpose() * (p - p_T),
+  return joint_state_of_point(params_.geometry, rot_, R_W_TB.transpose() * (p - p_T),
                               R_W_TB.transpose() * (v - chord_velocity(v_T, w_T, p - p_T, h)));
 }
 
@@ -354,7 +355,7 @@ void ConstraintBoom::apply(const SubstepContext& ctx) {
 
   // 4. Joint loads: the law when latched, the hold controller otherwise.
   const Mat3 R_W_BM = to_eigen_matrix(tube_->getCenterOfMassTransform().getBasis());
-  const Vec3 y_pitch_W = ts.R_W_TB.col(1);
+  const Vec3 y_pitch_W = ts.R_W_TB * rot_.R_TB_TP.col(1);  // the pitch axis
   const Vec3 k_yaw_W = -R_W_BM.col(2);
   const Vec3 u_W = R_W_BM.col(0);
   JointLoads loads;
@@ -390,7 +391,7 @@ void ConstraintBoom::apply(const SubstepContext& ctx) {
   last_.loads = loads;
   last_.R_W_TB = ts.R_W_TB;
   last_.latched = p2p_ != nullptr;
-  last_.gimbal_residual = gimbal_residual(ts.R_W_TB.transpose() * R_W_BM);
+  last_.gimbal_residual = gimbal_residual(rot_, ts.R_W_TB.transpose() * R_W_BM);
 }
 
 void ConstraintBoom::after_substep(const SubstepContext& /*ctx*/) {

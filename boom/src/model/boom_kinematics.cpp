@@ -36,6 +36,47 @@ Vec3 p_TP_nozzle(const BoomGeometry& g, double theta_rad, double psi_rad, double
   return -L * R_TP_TR(theta_rad, psi_rad).col(0);
 }
 
+Mat3 R_TB_TR(const BoomGeometry& g, double theta_rad, double psi_rad) noexcept {
+  return R_TB_TP(g) * R_TP_TR(theta_rad, psi_rad);
+}
+
+Vec3 p_TB_nozzle(const BoomGeometry& g, double theta_rad, double psi_rad, double x_m) noexcept {
+  return g.p_TB_pivot_m + R_TB_TP(g) * p_TP_nozzle(g, theta_rad, psi_rad, x_m);
+}
+
+Mat3 nozzle_jacobian_TP(const BoomGeometry& g, double theta_rad, double psi_rad,
+                        double x_m) noexcept {
+  const double L = g.full_length_m - x_m;
+  const Mat3 R = R_TP_TR(theta_rad, psi_rad);
+  Mat3 J;
+  J.col(0) = L * std::cos(psi_rad) * R.col(2);
+  J.col(1) = L * R.col(1);
+  J.col(2) = R.col(0);
+  return J;
+}
+
+BoomCoordinates coordinates_at(const BoomGeometry& g, const GeometryRotations& rot,
+                               double theta_rad, double psi_rad, double x_m, double theta_dot_radps,
+                               double psi_dot_radps, double x_dot_mps) noexcept {
+  BoomCoordinates q;
+  q.theta_rad = theta_rad;
+  q.psi_rad = psi_rad;
+  q.x_m = x_m;
+  q.theta_dot_radps = theta_dot_radps;
+  q.psi_dot_radps = psi_dot_radps;
+  q.x_dot_mps = x_dot_mps;
+  q.length_m = g.full_length_m - x_m;
+  q.R_TP_TR = R_TP_TR(theta_rad, psi_rad);
+  q.p_TP_nozzle_m = -q.length_m * q.R_TP_TR.col(0);
+  // The Jacobian's columns in TR are L cos(psi) z, L y and x (nozzle_jacobian_TP).
+  q.v_TP_nozzle_mps = q.R_TP_TR * Vec3(x_dot_mps, q.length_m * psi_dot_radps,
+                                       q.length_m * std::cos(psi_rad) * theta_dot_radps);
+  const Vec3 p_TB = rot.R_TB_TP * q.p_TP_nozzle_m;
+  q.elevation_rad = std::asin(std::clamp(p_TB.z() / q.length_m, -1.0, 1.0));
+  q.azimuth_rad = std::atan2(p_TB.y(), -p_TB.x());
+  return q;
+}
+
 BoomCoordinates coordinates_from_nozzle(const BoomGeometry& g, const Vec3& p_TP,
                                         const Vec3& v_TP) noexcept {
   return coordinates_from_nozzle(g, geometry_rotations(g), p_TP, v_TP);

@@ -253,7 +253,7 @@ class ConstraintRun final : public BoomRun {
     const aar::boom::BoomGeometry& g = params_.geometry;
     const aar::boom::ConstraintBodySpec& b = spec.constraint;
     aar::boom::ConstraintBoomParams cp;
-    cp.geometry = aar::boom::constraint_geometry_of(g);
+    cp.geometry = g;
     cp.bodies.tube_mass_kg = b.tube_mass_kg;
     cp.bodies.telescope_mass_kg = b.telescope_mass_kg;
     cp.bodies.tube_length_m = b.tube_length_m;
@@ -262,11 +262,10 @@ class ConstraintRun final : public BoomRun {
     cp.hold.omega_n_radps = b.hold_omega_n_radps;
     cp.hold.zeta = b.hold_zeta;
     cp.uarrsi_erp = b.uarrsi_erp;
-    cp.x_nominal_m = g.nominal_x_m;
     // The law installed below is the analytical one; the joint's own linear law shares its
     // tuning (spring_energy_J uses it).
     cp.tuning = params_.tuning;
-    nominal_ = aar::boom::constraint_joint_state(g, aar::boom::free_coordinates(g));
+    nominal_ = aar::boom::joint_state_of(aar::boom::free_coordinates(g));
     const aar::TankerPath* path = ctx.tanker_path;
     // ConstraintBoom adds its own kinematic tanker body, moved along the same path (the runner's
     // KinematicTanker, if any, is a separate body; nothing couples the two).
@@ -283,8 +282,7 @@ class ConstraintRun final : public BoomRun {
       const double since = std::max(0.0, t - latch_.t_latched_s);  // called only when latched
       law_.F_rmp = aar::boom::ramp(params_.tuning.F_rmpinit, params_.tuning.t_rmp_s, since);
       law_.ran = true;
-      return aar::boom::analytical_joint_loads(params_, rot_, start_.q_a, start_.J_TB, law_.F_rmp,
-                                               &law_.F_TB_exact);
+      return aar::boom::analytical_joint_loads(params_, rot_, start_, law_.F_rmp, &law_.F_TB_exact);
     });
     boom_->set_substep_callback(
         [this](const aar::boom::ConstraintBoomSubstep& s) { on_constraint_substep(s); });
@@ -317,7 +315,7 @@ class ConstraintRun final : public BoomRun {
     w.p_W_telescope_cg = aar::to_eigen(tel.getWorldTransform().getOrigin());
     w.v_W_telescope_cg = aar::to_eigen(tel.getLinearVelocity());
     return aar::boom::pose_from_bodies(w, b.tube_length_m, b.telescope_length_m,
-                                       boom_->params().geometry.length_full_m);
+                                       boom_->params().geometry.full_length_m);
   }
   void write_summary(nlohmann::ordered_json& summary) const override {
     summary["boom_joint_vs_shadow_exact_rms_rel"] = exact_rms_.to_json();
@@ -341,9 +339,7 @@ class ConstraintRun final : public BoomRun {
       // on the UARRSI's coordinates (what the latched boom would have).
       // Latched through the joint: the substep's start pose and the law's own result on it.
       const aar::boom::BoomCoordinates q_a =
-          s.latched ? start_.q_a
-                    : aar::boom::analytical_coordinates(params_.geometry, rot_,
-                                                        boom_->uarrsi_coordinates());
+          s.latched ? start_ : coordinates_of(boom_->uarrsi_coordinates());
       const Vec3 F_TB_exact = s.latched && law_.ran ? law_.F_TB_exact
                                                     : aar::boom::analytical_exact_tip_force_TB(
                                                           params_, rot_, q_a, r.F_rmp);
@@ -359,7 +355,7 @@ class ConstraintRun final : public BoomRun {
         paper_rms_.add(r.F_OB_boom_N, r.shadow.F_OB_paper_N);
       }
     } else {
-      r.coordinates = start_.q_a;  // of the substep's start state, s.joint
+      r.coordinates = start_;  // of the substep's start state, s.joint
     }
   }
 
@@ -369,7 +365,7 @@ class ConstraintRun final : public BoomRun {
   /// state's analytical pose, which the law, the envelope and the record all use.
   void latch_step(const aar::boom::ConstraintBoom::Start& start) {
     const double t_s = start.t_s;
-    start_ = analytical_pose(start.joint);
+    start_ = coordinates_of(start.joint);
     law_.ran = false;
     const aar::boom::LatchDriver::Requests req = driver_.take(t_s, world_.fixed_dt_s());
     // The UARRSI from the substep's inputs (the ownship's state at its start).
@@ -389,9 +385,7 @@ class ConstraintRun final : public BoomRun {
     // shows them).
     const auto envelope = [&] {
       const aar::boom::BoomCoordinates q_env =
-          boom_->latched() ? start_.q_a
-                           : aar::boom::analytical_coordinates(params_.geometry, rot_,
-                                                               boom_->uarrsi_coordinates());
+          boom_->latched() ? start_ : coordinates_of(boom_->uarrsi_coordinates());
       in.elevation_rad = q_env.elevation_rad;
       in.azimuth_rad = q_env.azimuth_rad;
       in.length_m = q_env.length_m;
@@ -406,7 +400,7 @@ class ConstraintRun final : public BoomRun {
       if (from != LatchPhase::kLatched) envelope();
       if (tr->to == LatchPhase::kLatched && loads_enabled_) {
         boom_->latch(t_s);
-        start_ = analytical_pose(boom_->joint_state());  // the law sees the boom at the UARRSI
+        start_ = coordinates_of(boom_->joint_state());  // the law sees the boom at the UARRSI
       }
       if (tr->to == LatchPhase::kDisconnect && from == LatchPhase::kLatched) {
         boom_->disconnect();
@@ -420,8 +414,8 @@ class ConstraintRun final : public BoomRun {
     }
   }
 
-  aar::boom::AnalyticalPose analytical_pose(const aar::boom::JointState& s) const {
-    return aar::boom::analytical_pose(params_.geometry, rot_, s);
+  aar::boom::BoomCoordinates coordinates_of(const aar::boom::JointState& s) const {
+    return aar::boom::coordinates_of(params_.geometry, rot_, s);
   }
 
   void add_columns(aar::TimeSeries& ts) const {
@@ -461,7 +455,7 @@ class ConstraintRun final : public BoomRun {
   aar::boom::JointState nominal_;
   aar::boom::LatchState latch_;
   ConstraintRecord rec_;
-  aar::boom::AnalyticalPose start_;  ///< of the substep's start state (latch_step)
+  aar::boom::BoomCoordinates start_;  ///< of the substep's start state (latch_step)
   /// What the law worked out in this substep (the shadow of the same state reuses it).
   struct LawResult {
     bool ran = false;

@@ -98,11 +98,12 @@ ConstraintRig::ConstraintRig(const RigParams& p) : params_(p) {
   world_ = std::make_unique<World>(wp);
 
   ConstraintBoomParams bp;
+  bp.geometry = p.geometry;
   bp.bodies = boom_bodies_with_total_mass(p.boom_mass_kg);
   bp.tuning = p.tuning;
   JointState trim;
-  trim.x_m = bp.x_nominal_m;
-  const Vec3 p_TB_noz = p_TB_nozzle(bp.geometry, trim.q());
+  trim.x_m = bp.geometry.nominal_x_m;
+  const Vec3 p_TB_noz = p_TB_nozzle(bp.geometry, trim.theta_rad, trim.psi_rad, trim.x_m);
   p_TB_ownship_ = p_TB_noz - uarrsi_OB();  // formation attitude = tanker attitude
   JointLoads trim_loads = linear_spring_damper(bp.tuning, trim, 1.0);
   F_TB_trim_ = massless_tip_force_TB(bp.geometry, trim.q(), trim_loads);

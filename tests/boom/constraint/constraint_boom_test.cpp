@@ -83,8 +83,10 @@ TEST(ConstraintBoom, HoldCommandsMoveTheNozzleAsTheConventionSays) {
     EXPECT_NEAR(s.x_m, c.cmd.x_m, kSettled) << c.what;
     const BulletBoomPose pose = bullet_pose(rig);
     // Where the Bullet bodies put the nozzle is where the convention says for the coordinates read.
-    EXPECT_NEAR((pose.p_TB_nozzle - p_TB_nozzle(rig.boom().params().geometry, s.q())).norm(), 0.0,
-                kJointTol)
+    EXPECT_NEAR((pose.p_TB_nozzle -
+                 p_TB_nozzle(rig.boom().params().geometry, s.theta_rad, s.psi_rad, s.x_m))
+                    .norm(),
+                0.0, kJointTol)
         << c.what;
     const Vec3 dp = pose.p_TB_nozzle - p0;
     if (c.cmd.theta_rad > 0) {
@@ -99,6 +101,34 @@ TEST(ConstraintBoom, HoldCommandsMoveTheNozzleAsTheConventionSays) {
           << "+x must push the telescope in";
     }
   }
+}
+
+// A boom turned 9 deg to the left: the Bullet gimbal pitches about the turned boom's own lateral
+// axis, so the commanded coordinates put the bodies where the one kinematics says.
+TEST(ConstraintBoom, HoldCommandsOnABoomTurnedToTheSide) {
+  RigParams p = free_boom();
+  p.geometry.nominal_azimuth_rad = -9.0 * kPi / 180.0;
+  ConstraintRig rig(p);
+  const BoomGeometry& g = rig.boom().params().geometry;
+  ASSERT_EQ(g.nominal_azimuth_rad, p.geometry.nominal_azimuth_rad);
+  const JointState cmd = hold_at(0.05, 0.04, 3.0);
+  rig.boom().set_command(cmd);
+  double max_residual = 0.0;
+  rig.on_substep = [&](const ConstraintBoomSubstep& s) {
+    max_residual = std::max(max_residual, std::abs(s.gimbal_residual));
+  };
+  rig.run(4.0);
+  const JointState s = rig.boom().joint_state();
+  EXPECT_NEAR(s.theta_rad, cmd.theta_rad, kSettled);
+  EXPECT_NEAR(s.psi_rad, cmd.psi_rad, kSettled);
+  EXPECT_NEAR(s.x_m, cmd.x_m, kSettled);
+  const BulletBoomPose pose = bullet_pose(rig);
+  EXPECT_NEAR((pose.p_TB_nozzle - p_TB_nozzle(g, s.theta_rad, s.psi_rad, s.x_m)).norm(), 0.0,
+              kJointTol);
+  EXPECT_NEAR((pose.R_TB_tube - R_TB_BM(g, s.theta_rad, s.psi_rad)).norm(), 0.0, kJointTol);
+  EXPECT_LT(max_residual, kJointTol);
+  // The nozzle is left of the tanker's centre line, as a boom turned left puts it.
+  EXPECT_LT(pose.p_TB_nozzle.y(), -1.0);
 }
 
 TEST(ConstraintBoom, GimbalIsPitchOuterOnATurningTanker) {
@@ -175,7 +205,7 @@ TEST(ConstraintBoom, LatchAndDisconnectWithoutASpike) {
   ConstraintRig rig(p);
   ConstraintBoom& boom = rig.boom();
   const BoomTuning& sd = boom.params().tuning;
-  const ConstraintBoomGeometry& g = boom.params().geometry;
+  const BoomGeometry& g = boom.params().geometry;
   double t_latch = -1.0, t_disc = -1.0;
   double max_excess_N = 0.0, max_ramp_N = 0.0, max_after_disc_N = 0.0, max_rate_after = 0.0;
   double rate_at_disc = 0.0, max_a_ownship = 0.0;

@@ -8,7 +8,6 @@
 #include "aar/boom/host/analytical_boom_action.hpp"
 #include "aar/boom/host/boom_collision.hpp"
 #include "aar/boom/model/boom_loads.hpp"
-#include "aar/boom/model/boom_pose.hpp"
 #include "aar/dynamics/bullet_conversions.hpp"
 #include "support/boom_fixtures.hpp"
 
@@ -35,9 +34,7 @@ TankerState tanker_somewhere() {
 
 TEST(BoomStrikePose, TheMeshsNozzleIsAtTheLatchedUarrsi) {
   // Latched, the analytical nozzle is the UARRSI: the strike detection's boom must end there, for
-  // boom angles off nominal and a nominal azimuth off zero. Before this function the pose was
-  // R_TB_BB(elevation, azimuth) of the coordinates' TB angles, a pitch-outer matrix of angles
-  // measured azimuth-outer: at psi = 5 deg about 0.2 m to the side of the UARRSI.
+  // boom angles off nominal and a nominal azimuth off zero.
   const TankerState T = tanker_somewhere();
   for (double azimuth0_deg : {0.0, 6.0}) {
     BoomGeometry g;
@@ -60,20 +57,11 @@ TEST(BoomStrikePose, TheMeshsNozzleIsAtTheLatchedUarrsi) {
                   1e-14);
         EXPECT_LT((pose.p_W_pivot_m - T.p_W_point(g.p_TB_pivot_m)).norm(), 1e-9);
         EXPECT_NEAR(pose.x_m, 2.0, 1e-9);
-        if (azimuth0_deg == 0.0) {
-          // With no nominal azimuth, TR and the engine's BB gimbal are the same: pitch by
-          // elev0 + theta about TB's y, then yaw by -psi about the boom's z (boom_pose.hpp).
-          const Mat3 R_TB_BB_gimbal =
-              R_TB_BB(g.nominal_elevation_rad + theta_deg * kDeg, psi_deg * kDeg);
-          EXPECT_LT((T.R_W_TB.transpose() * pose.R_W_BB - R_TB_BB_gimbal).cwiseAbs().maxCoeff(),
-                    1e-12);
-        }
-        if (psi_deg == 5.0 && azimuth0_deg == 0.0) {
-          // What the angles route gave, for the record: off by decimetres.
-          BoomPoseW old = pose;
-          old.R_W_BB = T.R_W_TB * R_TB_BB(q.elevation_rad, q.azimuth_rad);
-          EXPECT_GT((nozzle_W(old, g) - p_W_u).norm(), 0.1);
-        }
+        // The mesh's BB axes are the boom's TR axes at the coordinates.
+        EXPECT_LT((T.R_W_TB.transpose() * pose.R_W_BB - R_TB_TR(g, q.theta_rad, q.psi_rad))
+                      .cwiseAbs()
+                      .maxCoeff(),
+                  1e-12);
       }
     }
   }

@@ -10,9 +10,9 @@
 #include <numbers>
 
 #include "aar/boom/host/boom_mesh.hpp"
-#include "aar/boom/model/boom_pose.hpp"
 #include "aar/dynamics/bullet_conversions.hpp"
 #include "aar/dynamics/world.hpp"
+#include "support/boom_fixtures.hpp"
 #include "support/test_support.hpp"
 
 namespace aar::test {
@@ -50,7 +50,7 @@ struct StrikeRig {
   Mat3 R_P_OB;
 
   explicit StrikeRig(const RigidBodyState& s) {
-    const MassProperties mp = test::e7a_reference_mass();
+    const MassProperties mp = aar::test::e7a_reference_mass();
     R_P_OB = principal_axes(mp.inertia_OB()).R_OB_P.transpose();
     auto shape = make_hull_compound(own, {}, R_P_OB);
     own_shape = shape.get();
@@ -85,7 +85,8 @@ struct StrikeRig {
   }
   /// Places the boom (tanker level, heading north) with its pivot at p_W_pivot.
   void place_boom(const Vec3& p_W_pivot, double elevation, double azimuth, double retraction_m) {
-    const Mat3 R_W_BB = R_TB_BB(elevation, azimuth);  // tanker level, heading north: R_W_TB = I
+    const Mat3 R_W_BB = boom::test::nominal_attitude_TB(
+        elevation, azimuth);  // tanker level, heading north: R_W_TB = I
     tube.setWorldTransform(to_bt_transform(R_W_BB, p_W_pivot));
     tele.setWorldTransform(to_bt_transform(
         R_W_BB, p_W_pivot + R_W_BB * (bg.p_BB_telescope_root + Vec3(retraction_m, 0, 0))));
@@ -94,7 +95,7 @@ struct StrikeRig {
   }
   /// Pivot position that puts the nozzle at p_W_nozzle.
   Vec3 pivot_for_nozzle(const Vec3& p_W_nozzle, double e, double a, double x) const {
-    return p_W_nozzle - p_TB_nozzle_from_pivot(e, a, bg.length_full_m - x);
+    return p_W_nozzle - boom::test::nominal_nozzle_from_pivot_TB(e, a, bg.length_full_m - x);
   }
 };
 
@@ -120,7 +121,7 @@ TEST(BoomStrike, TubeThroughTheFuselageIsAStrike) {
   // The tube's middle (4.75 m from the pivot) on the fuselage axis at x = 0, 10.8 m behind the
   // receptacle: the tube crosses the crown far from it.
   const double e = 30 * kDeg;
-  const Vec3 pivot = Vec3::Zero() - p_TB_nozzle_from_pivot(e, 0.0, 4.75);
+  const Vec3 pivot = Vec3::Zero() - boom::test::nominal_nozzle_from_pivot_TB(e, 0.0, 4.75);
   rig.place_boom(pivot, e, 0.0, 0.0);
   rig.world.step_substeps(2);
   ASSERT_FALSE(rig.monitor->strikes().empty());
@@ -142,7 +143,8 @@ TEST(BoomStrike, TubeThroughTheFuselageIsAStrike) {
 TEST(BoomStrike, AnInactiveMonitorTestsNothingUntilSwitchedOn) {
   StrikeRig rig(RigidBodyState{});
   const double e = 30 * kDeg;
-  rig.place_boom(Vec3::Zero() - p_TB_nozzle_from_pivot(e, 0.0, 4.75), e, 0.0, 0.0);
+  rig.place_boom(Vec3::Zero() - boom::test::nominal_nozzle_from_pivot_TB(e, 0.0, 4.75), e, 0.0,
+                 0.0);
   rig.monitor->set_active(false);
   rig.world.step_substeps(3);
   EXPECT_TRUE(rig.monitor->strikes().empty());

@@ -9,7 +9,7 @@
 
 #include "aar/aircraft/aircraft_params.hpp"
 #include "aar/assets/mesh_asset.hpp"
-#include "aar/boom/model/boom_pose.hpp"
+#include "aar/boom/model/boom_kinematics.hpp"
 #include "aar/sim/plugin_loader.hpp"
 #include "support/step_inputs_filler.hpp"
 #include "support/test_support.hpp"
@@ -117,8 +117,9 @@ TEST(MeshGeometry, BoomLengthFromTheMeshSetsDbAndTheLateralForce) {
   for (int k = 0; k < 2; ++k) {
     const MeshAsset m = load_mesh_asset(mesh_path(meshes[k]), "pivot", {"nozzle"});
     ASSERT_NEAR(m.point("nozzle").norm(), L_full[k], 1e-6);
-    const Vec3 p_TB_uarrsi =
-        Vec3(-24.5, 0, 0) + p_TB_nozzle_from_pivot(30 * kDeg, psi, L_full[k] - x);
+    boom::BoomGeometry g;  // pivot (-24.5, 0, 0), 30 deg
+    g.full_length_m = L_full[k];
+    const Vec3 p_TB_uarrsi = boom::p_TB_nozzle(g, 0.0, psi, x);
     // The envelope within this boom's reach [L_full - 6 m, L_full].
     const std::string envelope = "  envelope: {length_min_m: " + std::to_string(L_full[k] - 6.0) +
                                  ", length_max_m: " + std::to_string(L_full[k]) + "}\n";

@@ -37,7 +37,6 @@
 
 #include "aar/aircraft/ownship.hpp"
 #include "aar/aircraft/pilot.hpp"
-#include "aar/boom/model/contact_position.hpp"
 #include "aar/core/units.hpp"
 #include "aar/wake/wake_trim.hpp"
 #include "support/ownship_fixture.hpp"
@@ -188,11 +187,11 @@ struct Approach {
 // aero sees from substep `step_at` on (negative control).
 Approach fly_approach(double step_mps = 0.0, std::int64_t step_at = 0) {
   const AircraftParams p = test::e7a();
-  const Vec3 nozzle = contact_nozzle_p_TB(BoomContactGeometry{});
+  const Vec3 nozzle = test::reference_nozzle_p_TB();
   const Vec3 start = nozzle + Vec3(-100, 0, 0);
   const double T_approach = 50, T_hold = 20;
 
-  const Vec3 cg0 = contact_cg_p_TB(start, Mat3::Identity(), p.p_OB_uarrsi_m);
+  const Vec3 cg0 = start - p.p_OB_uarrsi_m;
   test::WakeScene scene(p.mass, cg0, Vec3::Zero(), true, 50.0, aircraft_wake_sample_points(p));
   const std::shared_ptr<const WakeField> field(scene.field.get(), [](const WakeField*) {});
 
@@ -290,7 +289,7 @@ TEST(WakeApproachAero, FromAHundredMetresAftTheWakeComesInSmoothly) {
       std::make_shared<const WakeField>(WakeField(
           read_wake_table(test::source_path("assets/wake/kc30a_fl250_280kcas_190t.wake").string()),
           50.0)),
-      contact_nozzle_p_TB(BoomContactGeometry{}));
+      test::reference_nozzle_p_TB());
   std::printf("  contact trim: throttle %.5f, theta %.4f deg\n", c.in_wake.controls.throttle,
               units::rad_to_deg(c.in_wake.theta_rad));
   EXPECT_NEAR(a.theta_end_rad, c.in_wake.theta_rad, units::deg_to_rad(0.1));

@@ -10,10 +10,10 @@
 #include <cstdio>
 #include <numeric>
 
-#include "aar/boom/model/contact_position.hpp"
 #include "aar/core/units.hpp"
 #include "aar/scenario/tanker_spec.hpp"
 #include "support/ownship_fixture.hpp"
+#include "support/wake_scene.hpp"
 
 namespace aar {
 namespace {
@@ -56,7 +56,7 @@ TEST(WakeTrim, HookWritesTheSampledWakeAtTheHeldPosition) {
   const auto field = reference_field();
   const AircraftParams p = test::e7a();
   const WakeSampler sampler(aircraft_wake_sample_points(p));
-  const Vec3 nozzle = contact_nozzle_p_TB(BoomContactGeometry{});
+  const Vec3 nozzle = test::reference_nozzle_p_TB();
   const AirflowHook hook = held_point_wake_hook(field, sampler, nozzle, p.p_OB_uarrsi_m, 0.0);
   RigidBodyState s;
   s.p_W_m = Vec3(0, 0, -7620);
@@ -69,7 +69,7 @@ TEST(WakeTrim, HookWritesTheSampledWakeAtTheHeldPosition) {
   EXPECT_EQ(a.w_OB_wake_radps, direct.w_OB_wake_radps);
   // The field at the CG itself (TB), for scale: the fitted value is within 5 % of it (the fit
   // spreads over the 34 m span).
-  const Vec3 cg_TB = contact_cg_p_TB(nozzle, s.R_W_OB, p.p_OB_uarrsi_m);
+  const Vec3 cg_TB = nozzle - s.R_W_OB * p.p_OB_uarrsi_m;
   const double w_cg = field->velocity_TB(cg_TB).z();
   EXPECT_NEAR(a.v_OB_wake_mps.z(), w_cg, 0.05 * std::abs(w_cg));
 }
@@ -83,8 +83,8 @@ TEST(WakeTrim, AtContactTheAttitudeAndThrustRiseByTheDownwashAngle) {
   // and the thrust must also balance the aft lift component L sin(eps) ~ W eps.
   const AircraftParams p = test::e7a();
   const TrimSpec spec = test::default_condition();
-  const WakeTrimComparison c = trim_free_air_and_at_contact(
-      p, spec, reference_field(), contact_nozzle_p_TB(BoomContactGeometry{}));
+  const WakeTrimComparison c =
+      trim_free_air_and_at_contact(p, spec, reference_field(), test::reference_nozzle_p_TB());
   const double V = c.free_air.tas_mps, W = 65000 * spec.gravity_mps2;
   // The wake's vertical component in W (positive down) at the trim: OB -> W by the attitude.
   const Vec3 v_W_wake = c.in_wake.body.R_W_OB * c.wake.v_OB_wake_mps;
@@ -126,8 +126,8 @@ TEST(WakeTrim, AtContactTheAttitudeAndThrustRiseByTheDownwashAngle) {
 TEST(WakeTrim, FreeAirHalfIsThePlainTrim) {
   const AircraftParams p = test::e7a();
   TrimSpec spec = test::default_condition();
-  const WakeTrimComparison c = trim_free_air_and_at_contact(
-      p, spec, reference_field(), contact_nozzle_p_TB(BoomContactGeometry{}));
+  const WakeTrimComparison c =
+      trim_free_air_and_at_contact(p, spec, reference_field(), test::reference_nozzle_p_TB());
   const TrimResult t = trim(p, spec);
   EXPECT_EQ(c.free_air.theta_rad, t.theta_rad);
   EXPECT_EQ(c.free_air.controls.throttle, t.controls.throttle);

@@ -17,8 +17,7 @@
 ///   - tanker:  TB (same axes, origin at the tanker's `cg` node)
 ///   - boom:    BB, the boom's body axes: origin at the `pivot` node, axes parallel to TB when the
 ///     boom is at zero elevation and zero azimuth, so the boom lies aft along -x and the nozzle is
-///     at (-L_full, 0, 0). At elevation e (below the horizontal) and azimuth a (right positive)
-///     with the pitch-outer gimbal, R_TB_BB = Ry(e) * Rz(-a) (active rotations; see boom_pose.hpp).
+///     at (-L_full, 0, 0). BB is the boom's TR frame; the boom plugin poses it (docs/meshes.md).
 
 #include <array>
 #include <cstdint>

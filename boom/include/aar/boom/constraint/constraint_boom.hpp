@@ -66,12 +66,11 @@ struct HoldControllerParams {
 };
 
 struct ConstraintBoomParams {
-  ConstraintBoomGeometry geometry;
+  BoomGeometry geometry;
   BoomBodyParams bodies;
   BoomTuning tuning;
   HoldControllerParams hold;
-  double x_nominal_m = 2.5;  ///< trim retraction [m]
-  double uarrsi_erp = 0.8;   ///< ERP of the spherical joint (bullet-notes: cuts drift 4x)
+  double uarrsi_erp = 0.8;  ///< ERP of the spherical joint (bullet-notes: cuts drift 4x)
 };
 
 /// Scales both boom bodies to a total mass [kg], keeping the default 5:3 split.
@@ -91,7 +90,7 @@ struct ConstraintBoomSubstep {
   Vec3 F_OB_on_ownship = Vec3::Zero();  ///< the same in OB at the end of the substep [N]
   Vec3 M_OB_on_ownship = Vec3::Zero();  ///< its moment about the ownship CG [N m], OB
   double drift_m = 0.0;          ///< distance between the joint's two pivot points at the end [m]
-  double gimbal_residual = 0.0;  ///< y_TB . z_BM at the start (0 for an ideal gimbal)
+  double gimbal_residual = 0.0;  ///< pitch axis . z_BM at the start (0 for an ideal gimbal)
 };
 
 class ConstraintBoom final : public Action, public StepObserver {
@@ -192,6 +191,7 @@ class ConstraintBoom final : public Action, public StepObserver {
 
   World& world_;
   ConstraintBoomParams params_;
+  GeometryRotations rot_;  ///< geometry_rotations(params_.geometry)
   TankerPath tanker_path_;
   RigidBody& ownship_;
   Vec3 p_OB_uarrsi_;

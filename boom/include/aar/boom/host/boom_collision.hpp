@@ -37,7 +37,8 @@
 
 namespace aar::boom {
 
-/// The boom's pose: the BB frame (mesh_asset.hpp / boom_pose.hpp) in W and the retraction.
+/// The boom's pose: the BB frame (mesh_asset.hpp; the boom's TR, boom_kinematics.hpp) in W and the
+/// retraction.
 struct BoomPoseW {
   Mat3 R_W_BB = Mat3::Identity();     ///< boom axes BB in W
   Vec3 p_W_pivot_m = Vec3::Zero();    ///< the pivot [m], W
@@ -111,7 +112,7 @@ class BoomCollision {
 /// The BB pose of the constraint boom from its tube body's transform (origin at the tube's CG,
 /// axes BM, tube_length_m from the pivot) and its telescope body's (CG telescope_length_m / 2
 /// short of the nozzle), with the full length L_full_m. R_BM_BB = Rz(pi): BM's x points from the
-/// pivot to the nozzle, BB's x forward (constraint_geometry.hpp, boom_pose.hpp).
+/// pivot to the nozzle, BB's x forward (constraint_geometry.hpp).
 /// Velocities from the bodies' CG velocities and the tube's angular velocity (all W).
 struct BoomBodiesW {
   Mat3 R_W_BM = Mat3::Identity();
@@ -127,10 +128,9 @@ BoomPoseW pose_from_bodies(const BoomBodiesW& b, double tube_length_m, double te
 double rotation_chord(const btMatrix3x3& R_a, const btMatrix3x3& R_b);
 
 /// The BB pose of the analytical boom at coordinates q on the tanker T: R_W_BB = R_W_TB R_TB_TP
-/// R_TP_TR (TR's x points from the nozzle to the pivot, as BB's does; with a zero nominal azimuth
-/// R_TB_TP R_TP_TR is boom_pose.hpp's R_TB_BB(elev0 + theta, psi)), so that the mesh's nozzle is
-/// at the pivot plus q.p_TP_nozzle_m. Velocities: those of the tanker at the pivot, its angular
-/// velocity (the boom's own rates, a few hundredths of a rad/s, left out) and q.x_dot_mps.
+/// R_TP_TR (TR's x points from the nozzle to the pivot, as BB's does: BB = TR), so that the mesh's
+/// nozzle is at the pivot plus q.p_TP_nozzle_m. Velocities: those of the tanker at the pivot, its
+/// angular velocity (the boom's own rates, a few hundredths of a rad/s, left out) and q.x_dot_mps.
 BoomPoseW pose_from_coordinates(const TankerState& T, const Mat3& R_TB_TP, const Vec3& p_TB_pivot_m,
                                 const BoomCoordinates& q);
 

@@ -69,6 +69,20 @@ Mat3 R_TP_TR_from_sines(double sin_theta, double cos_theta, double sin_psi,
                         double cos_psi) noexcept;
 /// Nozzle position from the pivot [m, TP] for given coordinates (the forward map).
 Vec3 p_TP_nozzle(const BoomGeometry& g, double theta_rad, double psi_rad, double x_m) noexcept;
+/// The boom's one forward map, which both boom models use: its attitude R_TB_TR = R_TB_TP(g)
+/// R_TP_TR(theta, psi) at the coordinates (theta, psi).
+Mat3 R_TB_TR(const BoomGeometry& g, double theta_rad, double psi_rad) noexcept;
+/// Nozzle position from the tanker CG [m, TB]: p_TB_pivot + R_TB_TP p_TP_nozzle.
+Vec3 p_TB_nozzle(const BoomGeometry& g, double theta_rad, double psi_rad, double x_m) noexcept;
+/// J = d p_TP_nozzle / d(theta, psi, x) [m/rad, m/rad, -], columns in TP: L cos(psi) z_TR,
+/// L y_TR and x_TR (L = L_full - x).
+Mat3 nozzle_jacobian_TP(const BoomGeometry& g, double theta_rad, double psi_rad,
+                        double x_m) noexcept;
+/// The coordinates at (theta, psi, x) with their rates, every derived field filled from them
+/// (the forward map; coordinates_from_nozzle is its inverse).
+BoomCoordinates coordinates_at(const BoomGeometry& g, const GeometryRotations& rot,
+                               double theta_rad, double psi_rad, double x_m, double theta_dot_radps,
+                               double psi_dot_radps, double x_dot_mps) noexcept;
 /// Coordinates and rates from the nozzle's position and tanker-relative velocity in TP.
 BoomCoordinates coordinates_from_nozzle(const BoomGeometry& g, const Vec3& p_TP_nozzle_m,
                                         const Vec3& v_TP_nozzle_mps) noexcept;

@@ -34,6 +34,7 @@ struct ExcitationStep {
 struct RigParams {
   double rate_hz = 240.0;       ///< internal physics rate [Hz]
   double boom_mass_kg = 800.0;  ///< total boom mass (tube 5/8, telescope 3/8) [kg]
+  BoomGeometry geometry;        ///< where the boom is mounted and its nominal angles
   BoomTuning tuning;
   TankerMotion motion = TankerMotion::kStatic;
   double speed_mps = 208.1;
