@@ -16,6 +16,10 @@ PACKAGES=(
   gnuplot-nox            # boomsim plot
   clang-format
   clang libclang-rt-14-dev  # the fuzz build: libFuzzer with ASan + UBSan (scripts/build.sh fuzz)
+  # The Python module and the tuning workbench (sweeps and fits on Dask), for Debian's python3.
+  python3-dev pybind11-dev python3-pybind11
+  python3-numpy python3-scipy python3-pandas python3-matplotlib python3-yaml
+  python3-dask python3-distributed python3-pytest
 )
 
 missing=()
