@@ -10,4 +10,9 @@ aar_warnings(boomsim_tools)
 file(GLOB BOOMSIM_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(boomsim ${BOOMSIM_CLI_SOURCES})
 target_link_libraries(boomsim PRIVATE boomsim_tools CLI11::CLI11)
+# `boomsim sweep` and `boomsim fit` run the workbench's Python module (python/) with Debian's
+# interpreter, never whatever python3 comes first on PATH.
+set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python interpreter (Debian's)")
+target_compile_definitions(boomsim PRIVATE BOOMSIM_PYTHON3="${Python3_EXECUTABLE}"
+  BOOMSIM_PYTHON_DIR="${CMAKE_BINARY_DIR}/python")
 aar_warnings(boomsim)

@@ -31,5 +31,7 @@ Command register_wakegen(CLI::App& app);
 Command register_trim(CLI::App& app);
 Command register_modes(CLI::App& app);
 Command register_replay(CLI::App& app);
+Command register_sweep(CLI::App& app);
+Command register_fit(CLI::App& app);
 
 }  // namespace boomsim

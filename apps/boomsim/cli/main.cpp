@@ -47,6 +47,8 @@ int main(int argc, char** argv) {
   commands.push_back(boomsim::register_trim(app));
   commands.push_back(boomsim::register_modes(app));
   commands.push_back(boomsim::register_replay(app));
+  commands.push_back(boomsim::register_sweep(app));
+  commands.push_back(boomsim::register_fit(app));
 
   for (const auto& c : commands) {
     c.sub->footer(boomsim::kExitStatusHelp);
