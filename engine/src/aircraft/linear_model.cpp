@@ -85,6 +85,18 @@ LinearModel linearise(const FlightModel& fm, const TrimResult& t) {
   return lm;
 }
 
+Mode mode_of(const std::string& name, std::complex<double> l) {
+  Mode m;
+  m.name = name;
+  m.eigenvalue = l;
+  m.wn_radps = std::abs(l);
+  m.oscillatory = std::abs(l.imag()) > kOscillatory;
+  m.zeta = m.wn_radps > 0 ? -l.real() / m.wn_radps : 0.0;
+  m.period_s = m.oscillatory ? 2.0 * units::kPi / std::abs(l.imag()) : 0.0;
+  m.time_constant_s = std::abs(l) >= kNeutral ? -1.0 / l.real() : 0.0;
+  return m;
+}
+
 std::vector<Mode> modes(const LinearModel& lm) {
   using S = StateIndex;
   const Eigen::EigenSolver<Eigen::MatrixXd> es(lm.A);
@@ -131,17 +143,7 @@ std::vector<Mode> modes(const LinearModel& lm) {
     raw.push_back({lam(i), g});
   }
   std::vector<Mode> out;
-  auto make = [](const std::string& name, std::complex<double> l) {
-    Mode m;
-    m.name = name;
-    m.eigenvalue = l;
-    m.wn_radps = std::abs(l);
-    m.oscillatory = std::abs(l.imag()) > kOscillatory;
-    m.zeta = m.wn_radps > 0 ? -l.real() / m.wn_radps : 0.0;
-    m.period_s = m.oscillatory ? 2.0 * units::kPi / std::abs(l.imag()) : 0.0;
-    m.time_constant_s = std::abs(l) >= kNeutral ? -1.0 / l.real() : 0.0;
-    return m;
-  };
+  const auto make = mode_of;
   std::vector<Raw> lon_osc, lat_real;
   for (const Raw& r : raw) {
     const bool osc = std::abs(r.l.imag()) > kOscillatory;

@@ -342,6 +342,8 @@ void Simulation::build_ownship(const AircraftParams& aircraft) {
     }
     s = place(t.theta_rad);
   }
+  start_trim_ = std::make_unique<TrimResult>(t);
+  start_trim_spec_ = std::make_unique<TrimSpec>(ts);
   ownship_->base_controls = t.controls;
   ownship_->engines() = t.engines;
   if (!spec_.trimmed) {

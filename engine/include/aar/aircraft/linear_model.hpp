@@ -42,6 +42,10 @@ struct Mode {
   bool oscillatory = false;
 };
 
+/// A mode with this name and eigenvalue: wn |lambda|, zeta -Re/|lambda|, period 2 pi/|Im| of a
+/// pair, time constant -1/Re (0 for a neutral eigenvalue, |lambda| below 1e-4 1/s).
+Mode mode_of(const std::string& name, std::complex<double> eigenvalue);
+
 /// Eigenvalues of A, each named by the states its eigenvector moves (longitudinal u, w, q, theta;
 /// lateral v, p, r, phi; engine spools; heading and position), see docs/ownship.md.
 std::vector<Mode> modes(const LinearModel& lm);

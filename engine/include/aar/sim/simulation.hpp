@@ -31,6 +31,8 @@ class HoldPositionPilot;
 class ConstantLoad;
 class MeshCompoundShape;
 struct AircraftParams;
+struct TrimResult;
+struct TrimSpec;
 
 class Simulation {
  public:
@@ -68,6 +70,12 @@ class Simulation {
   /// state, with that state beside them.
   void hold_state_columns();
 
+  /// The trim the ownship starts from and the spec it was solved for: at the contact point, in the
+  /// wake of the tanker as it is at t = 0 and with the boom's start loads (the spec's hooks read
+  /// this Simulation, so they live as long as it does). The start itself is body().state() before
+  /// the first step. Null without an ownship.
+  const TrimResult* start_trim() const { return start_trim_.get(); }
+  const TrimSpec* start_trim_spec() const { return start_trim_spec_.get(); }
   /// Keys for summary.json that depend on the models (pilot workload, boom, trim, assets).
   void write_summary(nlohmann::ordered_json& summary) const;
 
@@ -106,6 +114,8 @@ class Simulation {
   std::unique_ptr<PluginModel> boom_model_;  ///< the boom section's model (null: no boom)
   std::unique_ptr<PluginInstance> boom_;     ///< its instance in world_
   nlohmann::ordered_json trim_summary_;
+  std::unique_ptr<TrimResult> start_trim_;
+  std::unique_ptr<TrimSpec> start_trim_spec_;
   std::optional<Vec3> p_TB_contact_;  ///< the boom's nominal contact point (null: no boom)
   std::unique_ptr<MeshCompoundShape> ownship_shape_;  ///< the ownship's mesh hulls (or null)
   std::optional<std::string> ownship_mesh_file_;
