@@ -77,7 +77,12 @@ TEST(OneLoader, EveryShippedScenarioHasModes) {
     for (const auto& mode : j["modes"]) {
       names.push_back(mode["name"]);
     }
-    for (const char* want : {"short period", "phugoid", "Dutch roll"}) {
+    // A latched start reports the latched system (boomsim/latched_modes.hpp).
+    const std::vector<const char*> wanted =
+        j["system"] == "latched"
+            ? std::vector<const char*>{"surge", "engine spool"}
+            : std::vector<const char*>{"short period", "phugoid", "Dutch roll"};
+    for (const char* want : wanted) {
       EXPECT_NE(std::find(names.begin(), names.end(), want), names.end()) << f << ": " << want;
     }
   }
