@@ -11,10 +11,12 @@
 #include <cstdio>
 #include <filesystem>
 #include <limits>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
 
+#include "aar/assets/asset_cache.hpp"
 #include "aar/io/input_file.hpp"
 #include "aar/io/number_text.hpp"
 #include "aar/io/yaml_reader.hpp"
@@ -330,7 +332,14 @@ MeshAsset load_mesh_at_key(const YamlMap& m, const std::string& key,
                            const std::vector<std::string>& required_nodes) {
   const std::string file = m.existing_file(key);
   try {
-    return load_mesh_asset(file, reference_node, required_nodes);
+    std::string options = reference_node;
+    for (const std::string& n : required_nodes) {
+      options += '\n' + n;
+    }
+    return *AssetCache::process().get<MeshAsset>("mesh", file, options, [&] {
+      return std::make_shared<const MeshAsset>(
+          load_mesh_asset(file, reference_node, required_nodes));
+    });
   } catch (const MeshError& e) {
     throw InputError(m.location_of(key), m.key_path(key) + ": " + e.what());
   }

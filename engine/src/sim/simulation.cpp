@@ -21,6 +21,7 @@
 #include "aar/tanker/tanker_path.hpp"
 #include "aar/wake/wake_field.hpp"
 #include "aar/wake/wake_loads.hpp"
+#include "aar/wake/wake_table.hpp"
 
 namespace aar {
 namespace {
@@ -274,7 +275,10 @@ void Simulation::build_ownship(const AircraftParams& aircraft) {
   ownship_->v_W_wind_mps = fc.v_W_wind_mps;
 
   if (spec_.tanker && spec_.tanker->wake && spec_.forces.wake) {
-    wake_field_ = std::make_unique<WakeField>(load_tanker_wake(*spec_.tanker));
+    // The table through the process's asset cache (shared_wake_table), with the spec's fade, as
+    // load_tanker_wake builds it.
+    wake_field_ = std::make_unique<WakeField>(shared_wake_table(spec_.tanker->wake->table_path),
+                                              spec_.tanker->wake->fade_distance_m);
     for (const auto& w : wake_table_mismatches(*spec_.tanker, wake_field_->table())) {
       events_.add(0.0, "warning", "wake_table", w);
     }

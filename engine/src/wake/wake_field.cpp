@@ -2,16 +2,25 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <stdexcept>
+#include <utility>
 
 namespace aar {
 
 WakeField::WakeField(WakeTable table, double fade_distance_m)
-    : table_(std::move(table)), fade_m_(fade_distance_m) {
+    : WakeField(std::make_shared<const WakeTable>(std::move(table)), fade_distance_m) {}
+
+WakeField::WakeField(std::shared_ptr<const WakeTable> shared_table, double fade_distance_m)
+    : table_(std::move(shared_table)), fade_m_(fade_distance_m) {
+  if (!table_) {
+    throw std::invalid_argument("WakeField: no table");
+  }
   if (!(fade_m_ > 0.0) || !std::isfinite(fade_m_)) {
     throw std::invalid_argument("WakeField: fade_distance_m must be > 0");
   }
-  const std::vector<double>* axes[3] = {&table_.x_m, &table_.y_m, &table_.z_m};
+  const WakeTable& table = *table_;
+  const std::vector<double>* axes[3] = {&table.x_m, &table.y_m, &table.z_m};
   for (int a = 0; a < 3; ++a) {
     const auto& ax = *axes[a];
     if (ax.size() < 2) throw std::invalid_argument("WakeField: each axis needs >= 2 points");
@@ -42,21 +51,23 @@ WakeField::WakeField(WakeTable table, double fade_distance_m)
       inv_width_[a][i] = 1.0 / (ax[i + 1] - ax[i]);
     }
   }
-  if (table_.v_TB_mps.size() != table_.node_count()) {
+  if (table.v_TB_mps.size() != table.node_count()) {
     throw std::invalid_argument("WakeField: data size does not match the axes");
   }
-  const std::size_t nx = table_.x_m.size(), ny = table_.y_m.size(), nz = table_.z_m.size();
+  axis_ = {table.x_m.data(), table.y_m.data(), table.z_m.data()};
+  v_ = table.v_TB_mps.data();
+  const std::size_t nx = table.x_m.size(), ny = table.y_m.size(), nz = table.z_m.size();
   for (std::size_t ix = 0; ix < nx; ++ix) {
     for (std::size_t iy = 0; iy < ny; ++iy) {
       for (std::size_t iz = 0; iz < nz; ++iz) {
-        const Vec3& v = table_.v_TB_mps[table_.index(ix, iy, iz)];
+        const Vec3& v = table.v_TB_mps[table.index(ix, iy, iz)];
         max_component_ = std::max(max_component_, v.cwiseAbs().maxCoeff());
         const std::size_t nb[3][3] = {{ix + 1, iy, iz}, {ix, iy + 1, iz}, {ix, iy, iz + 1}};
-        const double* ax[3] = {table_.x_m.data(), table_.y_m.data(), table_.z_m.data()};
+        const double* ax[3] = {table.x_m.data(), table.y_m.data(), table.z_m.data()};
         const std::size_t at[3] = {ix, iy, iz}, n[3] = {nx, ny, nz};
         for (int a = 0; a < 3; ++a) {
           if (at[a] + 1 >= n[a]) continue;
-          const Vec3& w = table_.v_TB_mps[table_.index(nb[a][0], nb[a][1], nb[a][2])];
+          const Vec3& w = table.v_TB_mps[table.index(nb[a][0], nb[a][1], nb[a][2])];
           const double q = (w - v).cwiseAbs().maxCoeff() / (ax[a][at[a] + 1] - ax[a][at[a]]);
           max_gradient_[a] = std::max(max_gradient_[a], q);
         }
@@ -106,12 +117,12 @@ inline void locate_on(const double* ax, const double* inv_width, std::size_t n, 
 inline WakeField::Cell WakeField::cell_of(const Vec3& p_TB) const noexcept {
   Cell cell;
   std::size_t ix, iy, iz;
-  locate_on(table_.x_m.data(), inv_width_[0].data(), n_[0], uniform_[0], inv_step_[0], p_TB.x(),
-            &ix, &cell.fx);
-  locate_on(table_.y_m.data(), inv_width_[1].data(), n_[1], uniform_[1], inv_step_[1], p_TB.y(),
-            &iy, &cell.fy);
-  locate_on(table_.z_m.data(), inv_width_[2].data(), n_[2], uniform_[2], inv_step_[2], p_TB.z(),
-            &iz, &cell.fz);
+  locate_on(axis_[0], inv_width_[0].data(), n_[0], uniform_[0], inv_step_[0], p_TB.x(), &ix,
+            &cell.fx);
+  locate_on(axis_[1], inv_width_[1].data(), n_[1], uniform_[1], inv_step_[1], p_TB.y(), &iy,
+            &cell.fy);
+  locate_on(axis_[2], inv_width_[2].data(), n_[2], uniform_[2], inv_step_[2], p_TB.z(), &iz,
+            &cell.fz);
   cell.v = node(ix, iy, iz);
   return cell;
 }

@@ -6,10 +6,12 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <stdexcept>
 #include <string_view>
 #include <system_error>
 
+#include "aar/assets/asset_cache.hpp"
 #include "aar/io/input_error.hpp"
 #include "aar/io/input_file.hpp"
 #include "aar/io/number_text.hpp"
@@ -287,6 +289,12 @@ WakeTable parse_wake_table(const std::string& text, const std::string& name) {
 
 WakeTable read_wake_table(const std::string& path) {
   return parse_wake_table(read_input_file(path, kMaxWakeTableFileBytes, "a wake table"), path);
+}
+
+std::shared_ptr<const WakeTable> shared_wake_table(const std::string& path) {
+  return AssetCache::process().get<WakeTable>("wake_table", path, "", [&] {
+    return std::make_shared<const WakeTable>(read_wake_table(path));
+  });
 }
 
 std::string format_wake_table(const WakeTable& t) {

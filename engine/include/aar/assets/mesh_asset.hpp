@@ -91,7 +91,9 @@ MeshAsset load_mesh_asset(const std::string& file, const std::string& reference_
 class YamlMap;
 
 /// Loads the mesh file named by `key` of `m` (resolved against the folder of the file that sets
-/// the key; it must exist) with load_mesh_asset. Errors are InputErrors at the key:
+/// the key; it must exist) with load_mesh_asset, through AssetCache::process() (aar/assets/
+/// asset_cache.hpp: read once per process while the cache is enabled). Errors are InputErrors at
+/// the key:
 /// "s.yaml:4:9: tanker.mesh: FILE: required node 'boom_pivot' not found; the file has nodes: ...".
 MeshAsset load_mesh_at_key(const YamlMap& m, const std::string& key,
                            const std::string& reference_node,

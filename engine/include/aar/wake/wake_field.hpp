@@ -7,6 +7,7 @@
 
 #include <array>
 #include <cstddef>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,8 @@ class WakeField {
  public:
   /// Takes a validated table (read_wake_table validates) and the fade distance [m], > 0.
   WakeField(WakeTable table, double fade_distance_m);
+  /// The same on a shared table (shared_wake_table), which the field keeps without a copy.
+  WakeField(std::shared_ptr<const WakeTable> table, double fade_distance_m);
 
   /// Induced air velocity [m/s, TB] at p_TB [m from the tanker CG, TB].
   Vec3 velocity_TB(const Vec3& p_TB) const noexcept;
@@ -45,7 +48,7 @@ class WakeField {
   const Vec3& max_gradient_per_s() const { return max_gradient_; }
   double max_component_mps() const { return max_component_; }
 
-  const WakeTable& table() const { return table_; }
+  const WakeTable& table() const { return *table_; }
   double fade_distance_m() const { return fade_m_; }
   Vec3 box_min_m() const { return lo_; }
   Vec3 box_max_m() const { return hi_; }
@@ -60,11 +63,14 @@ class WakeField {
   Vec3 blend(const Cell& cell) const noexcept;  // trilinear in the cell
   // The table's node (ix, iy, iz): WakeTable::index with the axis sizes kept in n_.
   const Vec3* node(std::size_t ix, std::size_t iy, std::size_t iz) const noexcept {
-    return table_.v_TB_mps.data() + (ix * n_[1] + iy) * n_[2] + iz;
+    return v_ + (ix * n_[1] + iy) * n_[2] + iz;
   }
   bool inside_box(const Vec3& p_TB) const noexcept;
 
-  WakeTable table_;
+  std::shared_ptr<const WakeTable> table_;
+  // The table's axes and velocities, read straight from the field in a look-up.
+  std::array<const double*, 3> axis_{};
+  const Vec3* v_ = nullptr;
   double fade_m_;
   Vec3 lo_, hi_;
   std::array<std::size_t, 3> n_{};  // nodes per axis

@@ -17,6 +17,7 @@
 /// Any table in this format (measured, CFD) can replace the generated one.
 
 #include <cstddef>
+#include <memory>
 #include <optional>
 #include <string>
 #include <utility>
@@ -55,6 +56,9 @@ struct WakeTable {
 /// more than kMaxWakeNodes nodes, a count that does not match the data, a missing or non-finite
 /// value). Counts are checked against the data before anything is allocated for it.
 WakeTable read_wake_table(const std::string& path);
+/// read_wake_table through AssetCache::process() (aar/assets/asset_cache.hpp): while the cache is
+/// enabled, a file is read once per process and the table shared by every run that uses it.
+std::shared_ptr<const WakeTable> shared_wake_table(const std::string& path);
 /// Parses table text; `name` is used in error messages.
 WakeTable parse_wake_table(const std::string& text, const std::string& name);
 /// The table as text (values with 7 significant digits, axes exactly as stored: shortest form that
