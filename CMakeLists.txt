@@ -23,6 +23,7 @@ set(CMAKE_LINK_DEPENDS_NO_SHARED ON)
 option(AAR_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(AAR_BUILD_TESTS "Build the tests" ON)
 option(AAR_BUILD_BENCH "Build the benchmarks" ON)
+option(AAR_BUILD_PYTHON "Build the Python module boomsim (python/, pybind11; not with AAR_SANITIZE)" ON)
 option(AAR_FUZZ "Build only the loaders' fuzz harnesses (fuzz/; needs Clang and AAR_SANITIZE)" OFF)
 
 if(AAR_FUZZ AND (NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang" OR NOT AAR_SANITIZE))
@@ -79,4 +80,9 @@ if(AAR_BUILD_TESTS)
 endif()
 if(AAR_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+# The Python module is left out of a sanitizer build: the interpreter would need the sanitizers'
+# run-time libraries preloaded to import it.
+if(AAR_BUILD_PYTHON AND NOT AAR_SANITIZE)
+  add_subdirectory(python)
 endif()

@@ -284,6 +284,13 @@ const std::vector<double>& TimeSeries::values(int column) const {
   return numeric_[column];
 }
 
+const std::vector<std::string>& TimeSeries::texts(int column) const {
+  if (!keeps_history()) {
+    throw std::logic_error("TimeSeries::texts: the rows were streamed, not kept");
+  }
+  return text_[column];
+}
+
 void TimeSeries::append_header(std::string& out) const {
   for (std::size_t c = 0; c < names_.size(); ++c) {
     if (c) {

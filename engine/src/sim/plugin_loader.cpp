@@ -3,6 +3,7 @@
 #include <dlfcn.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <sstream>
 #include <system_error>
@@ -26,6 +27,15 @@ std::vector<std::filesystem::path> plugin_search_path(
   std::error_code ec;
   const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
   if (!ec) dirs.push_back(exe.parent_path());
+  // The engine library's own folder: this function is in it.
+  Dl_info info{};
+  if (dladdr(reinterpret_cast<const void*>(&plugin_file_name), &info) != 0 &&
+      info.dli_fname != nullptr) {
+    const std::filesystem::path lib = std::filesystem::weakly_canonical(info.dli_fname, ec);
+    if (!ec && std::find(dirs.begin(), dirs.end(), lib.parent_path()) == dirs.end()) {
+      dirs.push_back(lib.parent_path());
+    }
+  }
   for (const auto& d : extra) dirs.push_back(d);
   return dirs;
 }

@@ -4,19 +4,25 @@
 #include <unistd.h>
 
 #include <algorithm>
-
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <limits>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <stdexcept>
 #include <string>
+#include <system_error>
 #include <utility>
 
 #include "aar/dynamics/world.hpp"
+#include "aar/io/number_text.hpp"
 #include "aar/io/output_dir.hpp"
 #include "aar/io/output_file.hpp"
 #include "aar/output/binary_time_history.hpp"
+#include "aar/output/run_table.hpp"
 #include "aar/output/timeseries.hpp"
 #include "aar/sim/provenance.hpp"
 #include "aar/sim/simulation.hpp"
@@ -225,13 +231,116 @@ void throw_if_not_finite(const RigidBodyState& s, const std::string& scenario, d
                            part + "; the run stops and no output is written");
 }
 
+// summary.json of a run of `spec` that has ended (r: its figures so far), up to the output costs
+// and the peak memory, which the caller adds last.
+nlohmann::ordered_json run_summary(const ScenarioSpec& spec, const Simulation& sim,
+                                   const RunResult& r, bool time_substeps) {
+  const bool binary = spec.simulation.output_format == SimulationSpec::OutputFormat::kBinary;
+  nlohmann::ordered_json summary;
+  summary["scenario"] = spec.name;
+  summary["source_file"] = spec.source_file;
+  summary["provenance"] = provenance_json(spec);
+  summary["boom_model"] = nullptr;  // here for the key's place; Simulation::write_summary fills it
+  summary["sim_time_s"] = r.sim_time_s;
+  summary["steps"] = r.steps;
+  summary["physics_rate_hz"] = spec.simulation.physics_rate_hz;
+  summary["output_rate_hz"] = spec.simulation.output_rate_hz;
+  summary["output_rows"] = sim.series().rows();
+  summary["timeseries_file"] = binary ? "timeseries.json" : "timeseries.csv";
+  summary["output_digits"] = spec.simulation.output_digits == 0
+                                 ? nlohmann::ordered_json("shortest")
+                                 : nlohmann::ordered_json(spec.simulation.output_digits);
+  {
+    char hex[17];
+    std::snprintf(hex, sizeof hex, "%016llx",
+                  static_cast<unsigned long long>(sim.series().digest()));
+    summary["timeseries_digest"] = hex;  // every sampled value bit for bit (TimeSeries::digest)
+  }
+  summary["wall_time_s"] = r.wall_time_s;
+  summary["real_time_factor"] = r.real_time_factor;
+  summary["startup_s"] = r.startup_s;
+  if (time_substeps) {
+    summary["substep_us_median"] = r.substep_us_median;
+    summary["substep_us_p99"] = r.substep_us_p99;
+  }
+  nlohmann::ordered_json events = nlohmann::ordered_json::array();
+  for (const auto& e : sim.events().events()) {
+    events.push_back(
+        {{"t_s", e.t_s}, {"event", e.event}, {"cause", e.cause}, {"details", e.details}});
+  }
+  summary["events"] = events;
+  sim.write_summary(summary);
+  outcome_summary(sim.series(), sim.events(), summary);
+  summary["max_abs"] = max_abs_of(sim.series());
+  return summary;
+}
+
+// v as timeseries.csv reads it back: its text with `digits` significant digits (0: the shortest
+// that reads back to the same double), parsed. The shortest text differs from v only for zero,
+// written "0" whatever its sign, and a NaN, written "nan".
+double as_csv_reads(double v, int digits) {
+  if (std::isnan(v)) {
+    return std::numeric_limits<double>::quiet_NaN();
+  }
+  if (v == 0.0) {
+    return 0.0;
+  }
+  if (digits == 0 || std::isinf(v)) {
+    return v;
+  }
+  char text[kNumberTextMaxChars + 1];
+  char* const end = write_number(text, v, digits);
+  double parsed = 0.0;
+  const std::from_chars_result res = std::from_chars(text, end, parsed);
+  if (res.ec != std::errc{} || res.ptr != end) {
+    *end = '\0';
+    parsed = std::strtod(text, nullptr);  // a subnormal result, which from_chars may refuse
+  }
+  return parsed;
+}
+
+// The history the series kept, as its file would hold it (binary: the values as sampled).
+void record_history(const TimeSeries& ts, bool binary, RunRecord* record) {
+  record->names = ts.names();
+  record->columns.assign(ts.names().size(), {});
+  record->text.clear();
+  for (std::size_t c = 0; c < ts.names().size(); ++c) {
+    const int col = static_cast<int>(c);
+    std::vector<double>& out = record->columns[c];
+    out = ts.values(col);
+    if (ts.is_text(col)) {
+      record->text[col] = ts.texts(col);
+    } else if (!binary) {
+      for (double& v : out) {
+        v = as_csv_reads(v, ts.digits());
+      }
+    }
+  }
+}
+
+// The history read back from a binary time history, column by column.
+void record_history(const RunTable& table, RunRecord* record) {
+  record->names = table.names;
+  record->columns.assign(table.names.size(), std::vector<double>(table.rows.size()));
+  for (std::size_t r = 0; r < table.rows.size(); ++r) {
+    for (std::size_t c = 0; c < table.names.size(); ++c) {
+      record->columns[c][r] = table.rows[r][c];
+    }
+  }
+  record->text = table.text;
+}
+
 }  // namespace
 
 std::int64_t substeps_for(double duration_s, double rate_hz) {
   return static_cast<std::int64_t>(std::llround(duration_s * rate_hz));
 }
 
-RunResult run_scenario(const ScenarioSpec& spec, const RunOptions& options) {
+RunResult run_scenario(const ScenarioSpec& spec, const RunOptions& options, RunRecord* record) {
+  const bool write = !options.out_dir.empty();
+  if (!write && !record) {
+    throw std::invalid_argument("run_scenario: no output folder and no record to hold the run");
+  }
   const auto t_start = Clock::now();
   // Build (and so validate) everything before the output folder exists.
   Simulation sim(spec);
@@ -242,15 +351,24 @@ RunResult run_scenario(const ScenarioSpec& spec, const RunOptions& options) {
       }
     }
   }
-  OutputDir out(options.out_dir);
-  // The rows go to the staging folder as they are sampled: nothing of the history is kept.
+  std::optional<OutputDir> out;
+  if (write) {
+    out.emplace(options.out_dir);
+  }
   const bool binary = spec.simulation.output_format == SimulationSpec::OutputFormat::kBinary;
   const char* const history_file = binary ? "timeseries.bin" : "timeseries.csv";
-  OutputFile history(out.file(history_file));
-  if (binary) {
-    sim.series().stream_binary_to(&history);
-  } else {
-    sim.series().stream_to(&history);
+  // The rows go to the staging folder as they are sampled, and nothing of the history is kept;
+  // unless a record is to hold them: then the CSV text is written from the rows kept, and the
+  // binary time history (whose text codes are given as it streams) is read back from its file.
+  const bool stream = write && (!record || binary);
+  std::optional<OutputFile> history;
+  if (stream) {
+    history.emplace(out->file(history_file));
+    if (binary) {
+      sim.series().stream_binary_to(&*history);
+    } else {
+      sim.series().stream_to(&*history);
+    }
   }
   World& world = sim.world();
   Recorder recorder(&sim,
@@ -304,50 +422,21 @@ RunResult run_scenario(const ScenarioSpec& spec, const RunOptions& options) {
   r.substep_us_p99 = timer.percentile_us(0.99);
 
   const auto t_write = Clock::now();
-  sim.series().finish_stream();
-  history.close();
-  if (binary) {
-    write_text_file(out.file("timeseries.json"),
-                    describe_binary_time_history(sim.series(), history_file).dump(2) + "\n");
+  if (write) {
+    if (stream) {
+      sim.series().finish_stream();
+      history->close();
+    } else {
+      write_text_file(out->file(history_file), sim.series().to_csv());
+    }
+    if (binary) {
+      write_text_file(out->file("timeseries.json"),
+                      describe_binary_time_history(sim.series(), history_file).dump(2) + "\n");
+    }
+    write_text_file(out->file("events.csv"), sim.events().to_csv());
+    write_text_file(out->file(kResolvedScenarioFile), resolved_scenario_yaml(spec));
   }
-  write_text_file(out.file("events.csv"), sim.events().to_csv());
-  nlohmann::ordered_json summary;
-  summary["scenario"] = spec.name;
-  summary["source_file"] = spec.source_file;
-  summary["provenance"] = provenance_json(spec);
-  write_text_file(out.file(kResolvedScenarioFile), resolved_scenario_yaml(spec));
-  summary["boom_model"] = nullptr;  // here for the key's place; Simulation::write_summary fills it
-  summary["sim_time_s"] = r.sim_time_s;
-  summary["steps"] = r.steps;
-  summary["physics_rate_hz"] = spec.simulation.physics_rate_hz;
-  summary["output_rate_hz"] = spec.simulation.output_rate_hz;
-  summary["output_rows"] = sim.series().rows();
-  summary["timeseries_file"] = binary ? "timeseries.json" : "timeseries.csv";
-  summary["output_digits"] = spec.simulation.output_digits == 0
-                                 ? nlohmann::ordered_json("shortest")
-                                 : nlohmann::ordered_json(spec.simulation.output_digits);
-  {
-    char hex[17];
-    std::snprintf(hex, sizeof hex, "%016llx",
-                  static_cast<unsigned long long>(sim.series().digest()));
-    summary["timeseries_digest"] = hex;  // every sampled value bit for bit (TimeSeries::digest)
-  }
-  summary["wall_time_s"] = r.wall_time_s;
-  summary["real_time_factor"] = r.real_time_factor;
-  summary["startup_s"] = r.startup_s;
-  if (options.time_substeps) {
-    summary["substep_us_median"] = r.substep_us_median;
-    summary["substep_us_p99"] = r.substep_us_p99;
-  }
-  nlohmann::ordered_json events = nlohmann::ordered_json::array();
-  for (const auto& e : sim.events().events()) {
-    events.push_back(
-        {{"t_s", e.t_s}, {"event", e.event}, {"cause", e.cause}, {"details", e.details}});
-  }
-  summary["events"] = events;
-  sim.write_summary(summary);
-  outcome_summary(sim.series(), sim.events(), summary);
-  summary["max_abs"] = max_abs_of(sim.series());
+  nlohmann::ordered_json summary = run_summary(spec, sim, r, options.time_substeps);
   r.peak_rss_mb = peak_rss_mb();
   summary["peak_rss_mb"] = r.peak_rss_mb;
   const double after_s = std::chrono::duration<double>(Clock::now() - t_write).count();
@@ -357,9 +446,22 @@ RunResult run_scenario(const ScenarioSpec& spec, const RunOptions& options) {
   summary["output_write_s"] = r.output_s;
   summary["output_sample_s"] = sample_s;
   summary["output_fraction"] = r.output_s / (r.startup_s + r.wall_time_s + after_s);
-  write_text_file(out.file("summary.json"),
-                  summary.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
-  out.commit();
+  if (write) {
+    write_text_file(out->file("summary.json"),
+                    summary.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
+  }
+  if (record) {
+    if (stream) {
+      record_history(read_binary_time_history(out->file("timeseries.json")), record);
+    } else {
+      record_history(sim.series(), binary, record);
+    }
+    record->events = sim.events().events();
+    record->summary = std::move(summary);
+  }
+  if (write) {
+    out->commit();
+  }
   return r;
 }
 

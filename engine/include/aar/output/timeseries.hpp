@@ -86,6 +86,9 @@ class TimeSeries {
   /// The recorded values of a numeric column (NaN rows for text columns). Only while
   /// keeps_history() (throws std::logic_error otherwise).
   const std::vector<double>& values(int column) const;
+  /// The recorded texts of a text column (empty for a numeric column). Only while
+  /// keeps_history() (throws std::logic_error otherwise).
+  const std::vector<std::string>& texts(int column) const;
   /// Running statistics of a column (all NaN / zero for text columns).
   const ColumnStats& stats(int column) const { return columns_[column].stats; }
   /// CSV text: a header line of names and one line per row. Only while keeps_history().

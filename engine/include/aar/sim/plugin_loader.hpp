@@ -4,7 +4,9 @@
 /// searched in this order:
 ///   1. every directory of the environment variable BOOMSIM_PLUGIN_PATH (colon-separated),
 ///   2. the directory of the running executable (build/ holds boomsim and the plugins),
-///   3. any extra directories the caller passes.
+///   3. the directory of the engine library itself, libaar_engine.so, when it is another one (a
+///      host that is not in build/, such as the Python interpreter running the boomsim module),
+///   4. any extra directories the caller passes.
 /// A plugin that cannot be found or loaded is an aar::PluginError naming the plugin and every
 /// path tried.
 

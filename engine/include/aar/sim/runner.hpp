@@ -1,21 +1,27 @@
 #pragma once
 /// @file runner.hpp
 /// Runs a scenario end to end: builds the world, steps it at the physics rate, records at the
-/// output rate, and writes timeseries.csv and summary.json atomically into the output folder.
+/// output rate, and writes timeseries.csv and summary.json atomically into the output folder, or
+/// hands them back in memory (RunRecord), or both.
 
 #include <atomic>
 #include <cstdint>
 #include <filesystem>
+#include <map>
+#include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
+#include "aar/output/events.hpp"
 #include "aar/scenario/scenario.hpp"
 
 namespace aar {
 
 struct RunOptions {
-  std::filesystem::path out_dir;  ///< where the outputs go
-  bool quiet = false;             ///< no progress line
+  /// Where the outputs go. Empty: nowhere (only with a RunRecord, which then holds them).
+  std::filesystem::path out_dir;
+  bool quiet = false;  ///< no progress line
   /// Progress on stderr: on a terminal a bar redrawn in place; otherwise (a log, a pipe) one line
   /// every progress_interval_s of wall time [s], > 0.
   double progress_interval_s = 5.0;
@@ -43,9 +49,26 @@ struct RunInterrupted : std::runtime_error {
   RunInterrupted() : std::runtime_error("run interrupted; no output written") {}
 };
 
+/// A run's outputs held in memory: what its folder's files hold (the Python module's run).
+struct RunRecord {
+  /// The time history's column names, in order, and each column's values as its file holds them:
+  /// as timeseries.csv reads back (the CSV text's number of digits; zero of either sign as +0) or,
+  /// with the binary time history, as they were sampled. A text column is NaN here.
+  std::vector<std::string> names;
+  std::vector<std::vector<double>> columns;
+  /// The texts of the text columns (the latch state `state`), by column index.
+  std::map<int, std::vector<std::string>> text;
+  std::vector<Event> events;       ///< events.csv
+  nlohmann::ordered_json summary;  ///< summary.json
+};
+
 /// Number of internal substeps for a duration at a rate (rounded to the nearest whole step).
 std::int64_t substeps_for(double duration_s, double rate_hz);
 
-RunResult run_scenario(const ScenarioSpec& spec, const RunOptions& options);
+/// Runs the scenario and writes its folder into options.out_dir (when not empty); with `record`,
+/// also returns everything the folder holds in it (and then out_dir may be empty: nothing is
+/// written). std::invalid_argument with neither.
+RunResult run_scenario(const ScenarioSpec& spec, const RunOptions& options,
+                       RunRecord* record = nullptr);
 
 }  // namespace aar
