@@ -53,19 +53,21 @@ def sweep_plots(spec, rows, out_dir: str) -> list[str]:
         for j, ax in enumerate(axes):
             pa = panels[0][j]
             if _numeric_axis(X[j]):
-                pa.scatter(np.array(X[j], dtype=float)[finite], y[finite], s=10)
+                pa.plot(np.array(X[j], dtype=float)[finite], y[finite], ".", ms=4)
                 if ax.kind in _LOG_KINDS:
                     pa.set_xscale("log")
             else:
                 labels = sorted(set(map(str, X[j])))
                 pos = [labels.index(str(v)) for v in X[j]]
-                pa.scatter(np.array(pos)[finite], y[finite], s=10)
+                pa.plot(np.array(pos)[finite], y[finite], ".", ms=4)
                 pa.set_xticks(range(len(labels)), labels)
             pa.set_xlabel(ax.key)
             pa.set_ylabel(c)
             pa.grid(True, alpha=0.3)
         fig.suptitle(f"{spec.name}: {c}")
-        fig.tight_layout()
+        # Fixed margins: tight_layout measures every label and costs more than the drawing.
+        fig.subplots_adjust(left=0.9 / (4.2 * len(axes)), right=0.98, wspace=0.35,
+                            bottom=0.16, top=0.86)
         path = os.path.join(out_dir, f"{c}.png")
         fig.savefig(path, dpi=90)
         plt.close(fig)
@@ -92,7 +94,7 @@ def _heat_map(plt, spec, ok, c, out_dir):
     pa.set_xlabel(a0.key)
     pa.set_ylabel(a1.key)
     fig.colorbar(im, ax=pa, label=c)
-    fig.tight_layout()
+    fig.subplots_adjust(left=0.2, bottom=0.22, right=0.95)
     path = os.path.join(out_dir, f"heatmap_{c}.png")
     fig.savefig(path, dpi=90)
     plt.close(fig)
@@ -112,14 +114,21 @@ def _parallel(plt, spec, X, y, c, out_dir):
         norm.append((v - lo) / (hi - lo) if hi > lo else np.zeros_like(v))
     data = np.vstack(norm).T
     finite = np.all(np.isfinite(data), axis=1)
+    from matplotlib.collections import LineCollection
+
     fig, pa = plt.subplots(figsize=(1.8 * len(names) + 2, 4.2))
-    cmap = plt.get_cmap("viridis")
-    for row in data[finite]:
-        pa.plot(range(len(names)), row, color=cmap(row[-1]), alpha=0.35, linewidth=0.8)
+    rows = data[finite]
+    xs = np.arange(len(names), dtype=float)
+    lines = LineCollection([np.column_stack([xs, r]) for r in rows], cmap="viridis",
+                           linewidths=0.8, alpha=0.35)
+    lines.set_array(rows[:, -1])
+    pa.add_collection(lines)
+    pa.set_xlim(-0.1, len(names) - 0.9)
+    pa.set_ylim(-0.05, 1.05)
     pa.set_xticks(range(len(names)), [n.split(".")[-1] for n in names], rotation=20)
     pa.set_yticks([0, 1], ["min", "max"])
     pa.set_title(f"{spec.name}: runs coloured by {c}")
-    fig.tight_layout()
+    fig.subplots_adjust(left=0.06, right=0.98, bottom=0.18)
     path = os.path.join(out_dir, f"parallel_{c}.png")
     fig.savefig(path, dpi=90)
     plt.close(fig)

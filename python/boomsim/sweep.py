@@ -163,31 +163,49 @@ def run_id_of(resolved_text: str) -> str:
     return hashlib.sha256(resolved_text.encode("utf-8")).hexdigest()[:16]
 
 
-def build_cases(spec: SweepSpec, out_dir: str, keep_runs: bool):
-    """The design's runs with their overrides and identities; the ones that do not resolve come
-    back as finished rows of status input_error (nothing to run)."""
+def resolve_ids(batch: list[tuple[str, list[str]]]) -> list[tuple[str, str]]:
+    """The run ids of (scenario, overrides) pairs, or the loader's message: ("", message)."""
     import boomsim
 
-    # Each axis key must be a key of the base scenario: checked once, located in the sweep file.
+    out = []
+    for scenario, sets in batch:
+        try:
+            out.append((run_id_of(boomsim.resolve(scenario, sets)), ""))
+        except boomsim.InputError as e:
+            out.append(("", str(e)))
+    return out
+
+
+def check_axes(spec: SweepSpec) -> None:
+    """Each axis key must be a key of the base scenario: checked once, located in the sweep
+    file, before any run."""
+    import boomsim
+
     first = spec.design.points()[:1]
-    if first:
-        for ax, v in zip(spec.design.axes, first[0]):
-            try:
-                boomsim.resolve(spec.scenario, spec.base_set + [f"{ax.key}={set_value(v)}"])
-            except boomsim.InputError as e:
-                if "unknown key" in str(e) or "no such key" in str(e):
-                    raise spec.axis_nodes[ax.key].error(f"a key the scenario does not have ({e})",
-                                                        "a key of the base scenario") from None
+    for ax, v in zip(spec.design.axes, first[0] if first else []):
+        try:
+            boomsim.resolve(spec.scenario, spec.base_set + [f"{ax.key}={set_value(v)}"])
+        except boomsim.InputError as e:
+            if "unknown key" in str(e) or "no such key" in str(e):
+                raise spec.axis_nodes[ax.key].error(f"a key the scenario does not have ({e})",
+                                                    "a key of the base scenario") from None
+
+
+def build_cases(spec: SweepSpec, out_dir: str, keep_runs: bool, resolve_many):
+    """The design's runs with their overrides and identities (resolve_many maps batches of
+    (scenario, overrides) to run ids, on the workers); the ones that do not resolve come back as
+    finished rows of status input_error (nothing to run)."""
+    points = spec.design.points()
+    sets_of = [spec.base_set + [f"{a.key}={set_value(v)}" for a, v in zip(spec.design.axes, p)]
+               for p in points]
+    ids = resolve_many([(spec.scenario, s) for s in sets_of])
     cases, done_rows = [], []
     seen: dict[str, int] = {}
-    for i, point in enumerate(spec.design.points()):
-        sets = spec.base_set + [f"{a.key}={set_value(v)}" for a, v in zip(spec.design.axes, point)]
-        row = {"index": i, "inputs": point}
-        try:
-            rid = run_id_of(boomsim.resolve(spec.scenario, sets))
-        except boomsim.InputError as e:
-            done_rows.append({**row, "run_id": "", "status": "input_error", "message": str(e),
-                              "metrics": {}, "wall_time_s": 0.0, "worker": ""})
+    for i, (point, sets, (rid, message)) in enumerate(zip(points, sets_of, ids)):
+        if not rid:
+            done_rows.append({"index": i, "inputs": point, "run_id": "", "status": "input_error",
+                              "message": message, "metrics": {}, "wall_time_s": 0.0,
+                              "worker": ""})
             continue
         case = {"index": i, "run_id": rid, "scenario": spec.scenario, "set": sets,
                 "metrics": spec.metrics, "modes": spec.modes, "inputs": point}
@@ -198,6 +216,16 @@ def build_cases(spec: SweepSpec, out_dir: str, keep_runs: bool):
         seen.setdefault(rid, i)
         cases.append(case)
     return cases, done_rows
+
+
+def distributed_resolver(client, batch_size: int = 50):
+    def resolve_many(pairs):
+        batches = [pairs[i:i + batch_size] for i in range(0, len(pairs), batch_size)]
+        out = []
+        for part in client.gather(client.map(resolve_ids, batches, pure=False)):
+            out.extend(part)
+        return out
+    return resolve_many
 
 
 # ------------------------------------------------------------------------------------------
@@ -384,48 +412,48 @@ def run_sweep(spec: SweepSpec, out_dir: str, *, scheduler=None, workers=None, ke
               quiet=False) -> dict:
     """Runs the sweep into out_dir and returns sweep.json's content."""
     t_start = time.monotonic()
+    check_axes(spec)
     prepare_out(out_dir)
-    cases, rows = build_cases(spec, out_dir, keep_runs)
-    journal = read_journal(out_dir)
-    todo, reused = [], 0
-    for c in cases:
-        prev = journal.get(c["run_id"])
-        if prev is not None and (not keep_runs or os.path.isdir(c["keep_dir"]) or
-                                 prev["status"] != "ok"):
-            rows.append({**prev, "index": c["index"], "inputs": c["inputs"]})
-            reused += 1
-        elif "duplicate_of" in c:
-            rows.append({"index": c["index"], "inputs": c["inputs"], "duplicate_of":
-                         c["duplicate_of"], "run_id": c["run_id"]})
-        else:
-            todo.append(c)
-    n_unresolved = len(rows) - reused - sum(1 for r in rows if "duplicate_of" in r)
-    progress = Progress(len(cases) + n_unresolved, quiet)
-    progress.add(False, count=len(rows))
-    scheduler_text = "none"
-    if todo:
-        client, cluster, scheduler_text = make_client(scheduler, workers)
-        jpath = os.path.join(out_dir, JOURNAL)
-        try:
+    client, cluster, scheduler_text = make_client(scheduler, workers)
+    try:
+        cases, rows = build_cases(spec, out_dir, keep_runs, distributed_resolver(client))
+        journal = read_journal(out_dir)
+        todo, reused = [], 0
+        for c in cases:
+            prev = journal.get(c["run_id"])
+            if prev is not None and (not keep_runs or os.path.isdir(c["keep_dir"]) or
+                                     prev["status"] != "ok"):
+                rows.append({**prev, "index": c["index"], "inputs": c["inputs"]})
+                reused += 1
+            elif "duplicate_of" in c:
+                rows.append({"index": c["index"], "inputs": c["inputs"],
+                             "duplicate_of": c["duplicate_of"], "run_id": c["run_id"]})
+            else:
+                todo.append(c)
+        n_unresolved = len(rows) - reused - sum(1 for r in rows if "duplicate_of" in r)
+        progress = Progress(len(cases) + n_unresolved, quiet)
+        progress.add(False, count=len(rows) - n_unresolved)
+        progress.add(True, count=n_unresolved)
+        if todo:
             from distributed import as_completed
 
             futures = client.map(run_case, todo, pure=False)
-            with open(jpath, "a", encoding="utf-8") as jf:
+            by_index = {c["index"]: c for c in todo}
+            with open(os.path.join(out_dir, JOURNAL), "a", encoding="utf-8") as jf:
                 for fut in as_completed(futures):
                     r = fut.result()
                     jf.write(json.dumps({k: r[k] for k in ("run_id", "status", "message",
                                                            "metrics", "wall_time_s", "worker")},
                                         allow_nan=True) + "\n")
                     jf.flush()
-                    case = todo_index(todo, r["index"])
-                    rows.append({**r, "inputs": case["inputs"]})
+                    rows.append({**r, "inputs": by_index[r["index"]]["inputs"]})
                     progress.add(r["status"] != "ok")
-        except KeyboardInterrupt:
-            raise Interrupted() from None
-        finally:
-            client.close()
-            if cluster is not None:
-                cluster.close()
+    except KeyboardInterrupt:
+        raise Interrupted() from None
+    finally:
+        client.close()
+        if cluster is not None:
+            cluster.close()
     # Duplicates (two design points resolving to the same scenario) share their twin's result.
     by_id = {r["run_id"]: r for r in rows if "status" in r and r.get("run_id")}
     for r in rows:
@@ -446,16 +474,6 @@ def run_sweep(spec: SweepSpec, out_dir: str, *, scheduler=None, workers=None, ke
     summary["plots"] = plots.sweep_plots(spec, rows, os.path.join(out_dir, "plots"))
     _atomic_write(os.path.join(out_dir, "sweep.json"), json.dumps(summary, indent=2) + "\n")
     return summary
-
-
-def todo_index(todo: list[dict], index: int) -> dict:
-    lo, hi = 0, len(todo) - 1
-    while lo <= hi:  # todo is in index order
-        mid = (lo + hi) // 2
-        if todo[mid]["index"] == index:
-            return todo[mid]
-        lo, hi = (mid + 1, hi) if todo[mid]["index"] < index else (lo, mid - 1)
-    raise KeyError(index)
 
 
 def sweep_json(spec: SweepSpec, rows, scheduler_text, reused, wall_s) -> dict:
