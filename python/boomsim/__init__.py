@@ -19,7 +19,14 @@ from dataclasses import dataclass, field
 from typing import Any, Sequence
 
 from . import _core
-from ._core import InputError, asset_cache_clear, asset_cache_stats, build_revision, build_version
+from ._core import (
+    InputError,
+    asset_cache_clear,
+    asset_cache_enable,
+    asset_cache_stats,
+    build_revision,
+    build_version,
+)
 
 __version__ = f"{build_version()} (revision {build_revision()})"
 
@@ -27,12 +34,15 @@ __all__ = [
     "InputError",
     "RunResult",
     "asset_cache_clear",
+    "asset_cache_enable",
     "asset_cache_stats",
     "build_revision",
     "build_version",
     "compare",
+    "modes",
     "resolve",
     "run",
+    "trim",
 ]
 
 
@@ -115,6 +125,19 @@ def run(
         events=raw["events"],
         summary=raw["summary"],
     )
+
+
+def trim(scenario_path: str, set: Sequence[str] = ()) -> dict[str, Any]:
+    """What `boomsim trim --json` prints: the ownship's trim at the scenario's flight condition
+    (and at its contact point in the wake), SI units and radians."""
+    return _core.trim(os.fspath(scenario_path), _overrides(set))
+
+
+def modes(scenario_path: str, set: Sequence[str] = (), sensitivity: bool = False) -> dict[str, Any]:
+    """What `boomsim modes --json [--sensitivity]` prints: the ownship's linear modes, latched to
+    the boom when the scenario starts latched, else at its free-air trim; with sensitivity, each
+    latched mode's sensitivities to the boom's nine tuning parameters."""
+    return _core.modes(os.fspath(scenario_path), _overrides(set), bool(sensitivity))
 
 
 def compare(

@@ -1,6 +1,7 @@
 // boomsim._core: boomsim in the Python process. The calls are the command line's, through the same
-// library functions (load_scenario, run_scenario, run_compare), so that a run from Python and
-// `boomsim run` give the same results and write the same files. docs/python.md.
+// library functions (load_scenario, run_scenario, run_compare, trim_report, modes_report), so that
+// a run from Python and `boomsim run` give the same results and write the same files.
+// docs/python.md.
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
@@ -23,6 +24,7 @@
 #include "aar/sim/provenance.hpp"
 #include "aar/sim/runner.hpp"
 #include "boomsim/compare.hpp"
+#include "boomsim/reports.hpp"
 #include "calls.hpp"
 #include "json_to_python.hpp"
 
@@ -152,6 +154,21 @@ py::object compare(const std::string& scenario, const std::vector<std::string>& 
   return to_python(j);
 }
 
+py::object trim(const std::string& scenario, const std::vector<std::string>& set) {
+  const nlohmann::ordered_json j = call_without_gil([&](const std::atomic<bool>*) {
+    return boomsim::trim_report(aar::load_scenario(scenario, set));
+  });
+  return to_python(j);
+}
+
+py::object modes(const std::string& scenario, const std::vector<std::string>& set,
+                 bool sensitivity) {
+  const nlohmann::ordered_json j = call_without_gil([&](const std::atomic<bool>*) {
+    return boomsim::modes_report(aar::load_scenario(scenario, set), sensitivity);
+  });
+  return to_python(j);
+}
+
 py::dict asset_cache_stats() {
   py::dict out;
   for (const auto& [kind, s] : aar::AssetCache::process().stats()) {
@@ -229,8 +246,18 @@ PYBIND11_MODULE(_core, m) {
   m.def("compare", &compare, py::arg("scenario_path"), py::arg("set"), py::arg("models"),
         py::arg("out"), py::arg("quiet") = true,
         "Runs `boomsim compare` into the folder `out`; returns compare.json's contents");
+  m.def("trim", &trim, py::arg("scenario_path"), py::arg("set") = std::vector<std::string>{},
+        "What `boomsim trim --json` prints: the ownship's trim at the scenario's flight condition");
+  m.def("modes", &modes, py::arg("scenario_path"), py::arg("set") = std::vector<std::string>{},
+        py::arg("sensitivity") = false,
+        "What `boomsim modes --json [--sensitivity]` prints: the ownship's linear modes");
   m.def("asset_cache_stats", &asset_cache_stats,
         "The asset cache's figures by kind (wake_table, mesh): loads (files read), hits, entries");
+  m.def(
+      "asset_cache_enable", [](bool enabled) { aar::AssetCache::process().set_enabled(enabled); },
+      py::arg("enabled"),
+      "Turns the asset cache on (as importing boomsim does) or off (every run reads its files, as "
+      "the command line does; the entries are dropped)");
   m.def(
       "asset_cache_clear", [] { aar::AssetCache::process().clear(); },
       "Drops every cached asset: the next run reads its files again");

@@ -91,3 +91,19 @@ def test_a_bad_file_is_not_kept(tmp_path):
     after = stats("wake_table")
     assert after["loads"] == before["loads"] + 2
     assert after["entries"] == before["entries"]
+
+
+def test_a_disabled_cache_reads_every_time():
+    boomsim.asset_cache_enable(False)
+    try:
+        before = stats("wake_table")["loads"]
+        boomsim.run(scenario("latched_hold"), [SHORT])
+        boomsim.run(scenario("latched_hold"), [SHORT])
+        assert stats("wake_table")["loads"] == before + 2
+        assert stats("wake_table")["entries"] == 0
+    finally:
+        boomsim.asset_cache_enable(True)
+    boomsim.run(scenario("latched_hold"), [SHORT])
+    hits = stats("wake_table")["hits"]
+    boomsim.run(scenario("latched_hold"), [SHORT])
+    assert stats("wake_table")["hits"] == hits + 1
