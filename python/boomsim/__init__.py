@@ -93,8 +93,9 @@ class RunResult:
 
 def resolve(scenario_path: str, set: Sequence[str] = ()) -> str:
     """The resolved scenario as YAML: exactly the text `boomsim run` writes as
-    scenario.resolved.yaml (includes merged, the --set overrides applied). InputError on a bad
-    scenario."""
+    scenario.resolved.yaml (includes merged, the --set overrides applied). InputError for anything
+    `boomsim run` refuses before it starts: the simulation is built (not stepped), so the boom
+    plugin's section is checked too."""
     return _core.resolve(os.fspath(scenario_path), _overrides(set))
 
 

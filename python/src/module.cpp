@@ -23,6 +23,7 @@
 #include "aar/scenario/scenario.hpp"
 #include "aar/sim/provenance.hpp"
 #include "aar/sim/runner.hpp"
+#include "aar/sim/simulation.hpp"
 #include "boomsim/compare.hpp"
 #include "boomsim/reports.hpp"
 #include "calls.hpp"
@@ -105,9 +106,13 @@ py::dict record_to_python(aar::RunRecord&& record) {
   return out;
 }
 
+// The resolved scenario of a scenario `boomsim run` would start: the simulation is built too, so
+// that what only it checks (the boom plugin's section, its parameter changes) is refused here.
 std::string resolve(const std::string& scenario, const std::vector<std::string>& set) {
   return call_without_gil([&](const std::atomic<bool>*) {
-    return aar::resolved_scenario_yaml(aar::load_scenario(scenario, set));
+    const aar::ScenarioSpec spec = aar::load_scenario(scenario, set);
+    const aar::Simulation check(spec);
+    return aar::resolved_scenario_yaml(spec);
   });
 }
 
@@ -238,7 +243,8 @@ PYBIND11_MODULE(_core, m) {
       "build_revision", [] { return std::string(aar::build_revision()); },
       "The source revision it was built from (git describe --always --dirty)");
   m.def("resolve", &resolve, py::arg("scenario_path"), py::arg("set") = std::vector<std::string>{},
-        "The resolved scenario as YAML, the text `boomsim run` writes as scenario.resolved.yaml");
+        "The resolved scenario as YAML, the text `boomsim run` writes as scenario.resolved.yaml; "
+        "InputError for anything `boomsim run` refuses before it starts");
   m.def("run", &run, py::arg("scenario_path"), py::arg("set") = std::vector<std::string>{},
         py::arg("boom") = py::none(), py::arg("out") = py::none(), py::arg("quiet") = true,
         "Runs a scenario; returns {columns, timeseries, texts, events, summary} (boomsim.run wraps "

@@ -111,3 +111,14 @@ def test_resolve_is_the_resolved_scenario_the_cli_writes(cli, tmp_path, name, ov
     text = boomsim.resolve(scenario(name), ["simulation.duration_s=0.5", *overrides])
     assert text == (out / "scenario.resolved.yaml").read_text()
     assert "duration_s: 0.5" in text
+
+
+def test_resolve_refuses_what_only_the_boom_plugin_checks(cli, tmp_path):
+    # The boom: section is read by the plugin when the simulation is built, after load_scenario.
+    bad = ["boom.K_q_N_per_m=1"]
+    message = cli_error(cli, "run", scenario("latched_hold"), "--set", bad[0],
+                        "--out", str(tmp_path / "out"))
+    with pytest.raises(boomsim.InputError) as caught:
+        boomsim.resolve(scenario("latched_hold"), bad)
+    assert str(caught.value) == message
+    assert caught.value.key == "boom.K_q_N_per_m"
