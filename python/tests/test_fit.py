@@ -10,8 +10,9 @@ import pytest
 
 import boomsim
 
-BUILD = os.path.dirname(os.path.dirname(os.path.abspath(boomsim.__file__)))
-BOOMSIM = os.path.join(BUILD, "boomsim")
+# build/python/boomsim/__init__.py -> build/boomsim (ctest names it in BOOMSIM_EXE).
+PACKAGE_PARENT = os.path.dirname(os.path.dirname(os.path.abspath(boomsim.__file__)))
+BOOMSIM = os.environ.get("BOOMSIM_EXE", os.path.join(os.path.dirname(PACKAGE_PARENT), "boomsim"))
 SOURCE = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 SCENARIO = os.path.join(SOURCE, "scenarios", "latched_thrust_step.yaml")
 TRUTH = {"boom.K_x_N_per_m": 2600.0, "boom.B_x_Ns_per_m": 17000.0,

@@ -16,8 +16,9 @@ import pytest
 
 import boomsim
 
-BUILD = os.path.dirname(os.path.dirname(os.path.abspath(boomsim.__file__)))
-BOOMSIM = os.path.join(BUILD, "boomsim")
+# build/python/boomsim/__init__.py -> build/boomsim (ctest names it in BOOMSIM_EXE).
+PACKAGE_PARENT = os.path.dirname(os.path.dirname(os.path.abspath(boomsim.__file__)))
+BOOMSIM = os.environ.get("BOOMSIM_EXE", os.path.join(os.path.dirname(PACKAGE_PARENT), "boomsim"))
 SOURCE = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 SCENARIO = os.path.join(SOURCE, "scenarios", "latched_thrust_step.yaml")
 
@@ -135,7 +136,7 @@ def test_a_sweep_on_a_dask_cluster_gives_the_local_bytes(tmp_path):
     worker_exe = shutil.which("dask-worker", path="/usr/bin")
     assert sched_exe and worker_exe, "Debian's python3-distributed provides both"
     f = sweep_file(tmp_path, GRID)
-    env = dict(os.environ, PYTHONPATH=os.path.dirname(os.path.dirname(boomsim.__file__)))
+    env = dict(os.environ, PYTHONPATH=PACKAGE_PARENT)
     info = tmp_path / "scheduler.json"
     procs = [subprocess.Popen([sched_exe, "--host", "127.0.0.1", "--port", "0",
                                "--no-dashboard", "--scheduler-file", str(info)], env=env,
