@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -311,8 +312,19 @@ void record_history(const TimeSeries& ts, bool binary, RunRecord* record) {
     if (ts.is_text(col)) {
       record->text[col] = ts.texts(col);
     } else if (!binary) {
+      // A value that repeats the one before it (a constant channel) reads back as it did.
+      std::uint64_t last_bits = 0;
+      double last_read = 0.0;
+      bool have_last = false;
       for (double& v : out) {
-        v = as_csv_reads(v, ts.digits());
+        std::uint64_t b;
+        std::memcpy(&b, &v, sizeof b);
+        if (!have_last || b != last_bits) {
+          last_bits = b;
+          last_read = as_csv_reads(v, ts.digits());
+          have_last = true;
+        }
+        v = last_read;
       }
     }
   }
