@@ -91,12 +91,13 @@ class RunResult:
         return pandas.DataFrame({name: data[name] for name in self.columns})
 
 
-def resolve(scenario_path: str, set: Sequence[str] = ()) -> str:
+def resolve(scenario_path: str, set: Sequence[str] = (), check: bool = True) -> str:
     """The resolved scenario as YAML: exactly the text `boomsim run` writes as
     scenario.resolved.yaml (includes merged, the --set overrides applied). InputError for anything
     `boomsim run` refuses before it starts: the simulation is built (not stepped), so the boom
-    plugin's section is checked too."""
-    return _core.resolve(os.fspath(scenario_path), _overrides(set))
+    plugin's section is checked too. check=False skips that build (a few milliseconds) and
+    applies only the scenario loader's checks: the text is the same."""
+    return _core.resolve(os.fspath(scenario_path), _overrides(set), check)
 
 
 def run(

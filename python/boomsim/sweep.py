@@ -159,6 +159,19 @@ def run_case(case: dict) -> dict:
     return out
 
 
+def run_cases(cases: list[dict]) -> list[dict]:
+    """A chunk of runs on one worker, in order (one task for several runs keeps the scheduler's
+    share of the cores small)."""
+    return [run_case(c) for c in cases]
+
+
+def chunks_of(todo: list[dict], workers: int) -> list[list[dict]]:
+    """Chunks of about a fiftieth of each worker's share (so the progress and the journal stay
+    fine-grained), of one run at least and 20 at most."""
+    size = max(1, min(20, len(todo) // max(1, 50 * workers)))
+    return [todo[i:i + size] for i in range(0, len(todo), size)]
+
+
 def run_id_of(resolved_text: str) -> str:
     return hashlib.sha256(resolved_text.encode("utf-8")).hexdigest()[:16]
 
@@ -170,7 +183,8 @@ def resolve_ids(batch: list[tuple[str, list[str]]]) -> list[tuple[str, str]]:
     out = []
     for scenario, sets in batch:
         try:
-            out.append((run_id_of(boomsim.resolve(scenario, sets)), ""))
+            # The identity needs the text only: the run itself refuses what the build would.
+            out.append((run_id_of(boomsim.resolve(scenario, sets, check=False)), ""))
         except boomsim.InputError as e:
             out.append(("", str(e)))
     return out
@@ -412,11 +426,14 @@ def run_sweep(spec: SweepSpec, out_dir: str, *, scheduler=None, workers=None, ke
               quiet=False) -> dict:
     """Runs the sweep into out_dir and returns sweep.json's content."""
     t_start = time.monotonic()
+    phases = {}
     check_axes(spec)
     prepare_out(out_dir)
     client, cluster, scheduler_text = make_client(scheduler, workers)
+    phases["start_s"] = time.monotonic() - t_start
     try:
         cases, rows = build_cases(spec, out_dir, keep_runs, distributed_resolver(client))
+        phases["identities_s"] = time.monotonic() - t_start - sum(phases.values())
         journal = read_journal(out_dir)
         todo, reused = [], 0
         for c in cases:
@@ -437,41 +454,52 @@ def run_sweep(spec: SweepSpec, out_dir: str, *, scheduler=None, workers=None, ke
         if todo:
             from distributed import as_completed
 
-            futures = client.map(run_case, todo, pure=False)
+            n_workers = max(1, len(client.scheduler_info().get("workers", {})))
+            futures = client.map(run_cases, chunks_of(todo, n_workers), pure=False)
             by_index = {c["index"]: c for c in todo}
             with open(os.path.join(out_dir, JOURNAL), "a", encoding="utf-8") as jf:
                 for fut in as_completed(futures):
-                    r = fut.result()
-                    jf.write(json.dumps({k: r[k] for k in ("run_id", "status", "message",
-                                                           "metrics", "wall_time_s", "worker")},
-                                        allow_nan=True) + "\n")
+                    for r in fut.result():
+                        jf.write(json.dumps({k: r[k] for k in ("run_id", "status", "message",
+                                                               "metrics", "wall_time_s",
+                                                               "worker")},
+                                            allow_nan=True) + "\n")
+                        rows.append({**r, "inputs": by_index[r["index"]]["inputs"]})
+                        progress.add(r["status"] != "ok")
                     jf.flush()
-                    rows.append({**r, "inputs": by_index[r["index"]]["inputs"]})
-                    progress.add(r["status"] != "ok")
+        phases["runs_s"] = time.monotonic() - t_start - sum(phases.values())
+        # Duplicates (two design points resolving to the same scenario) share their twin's
+        # result.
+        by_id = {r["run_id"]: r for r in rows if "status" in r and r.get("run_id")}
+        for r in rows:
+            if "duplicate_of" in r:
+                twin = by_id[r["run_id"]]
+                r.update({k: twin[k] for k in ("status", "message", "metrics")})
+                r["wall_time_s"], r["worker"] = 0.0, twin.get("worker", "")
+        progress.show(final=True)
+        rows.sort(key=lambda r: r["index"])
+        _atomic_write(os.path.join(out_dir, "sweep.csv"), sweep_csv(spec, rows))
+        timing = ["index,run_id,wall_time_s,worker"] + [
+            f"{r['index']},{r['run_id']},{number_text(float(r.get('wall_time_s', 0.0)))},"
+            f"{csv_field(r.get('worker', ''))}" for r in rows]
+        _atomic_write(os.path.join(out_dir, "sweep_timing.csv"), "\n".join(timing) + "\n")
+        from . import plots
+
+        # The plots are drawn on the workers too, each a task.
+        t_plots = time.monotonic()
+        drawn = plots.sweep_plots(spec, rows, os.path.join(out_dir, "plots"),
+                                  mapper=lambda f, jobs: client.gather(client.map(f, jobs,
+                                                                                  pure=False)))
+        phases["plots_s"] = time.monotonic() - t_plots
     except KeyboardInterrupt:
         raise Interrupted() from None
     finally:
         client.close()
         if cluster is not None:
             cluster.close()
-    # Duplicates (two design points resolving to the same scenario) share their twin's result.
-    by_id = {r["run_id"]: r for r in rows if "status" in r and r.get("run_id")}
-    for r in rows:
-        if "duplicate_of" in r:
-            twin = by_id[r["run_id"]]
-            r.update({k: twin[k] for k in ("status", "message", "metrics")})
-            r["wall_time_s"], r["worker"] = 0.0, twin.get("worker", "")
-    progress.show(final=True)
-    rows.sort(key=lambda r: r["index"])
-    _atomic_write(os.path.join(out_dir, "sweep.csv"), sweep_csv(spec, rows))
-    timing = ["index,run_id,wall_time_s,worker"] + [
-        f"{r['index']},{r['run_id']},{number_text(float(r.get('wall_time_s', 0.0)))},"
-        f"{csv_field(r.get('worker', ''))}" for r in rows]
-    _atomic_write(os.path.join(out_dir, "sweep_timing.csv"), "\n".join(timing) + "\n")
     summary = sweep_json(spec, rows, scheduler_text, reused, time.monotonic() - t_start)
-    from . import plots
-
-    summary["plots"] = plots.sweep_plots(spec, rows, os.path.join(out_dir, "plots"))
+    summary["plots"] = drawn
+    summary["phase_wall_time_s"] = phases
     _atomic_write(os.path.join(out_dir, "sweep.json"), json.dumps(summary, indent=2) + "\n")
     return summary
 

@@ -106,12 +106,15 @@ py::dict record_to_python(aar::RunRecord&& record) {
   return out;
 }
 
-// The resolved scenario of a scenario `boomsim run` would start: the simulation is built too, so
-// that what only it checks (the boom plugin's section, its parameter changes) is refused here.
-std::string resolve(const std::string& scenario, const std::vector<std::string>& set) {
+// The resolved scenario of a scenario `boomsim run` would start. With `check` the simulation is
+// built too, so that what only it checks (the boom plugin's section, its parameter changes) is
+// refused here; without, only the scenario loader's checks apply (a sweep's run identities).
+std::string resolve(const std::string& scenario, const std::vector<std::string>& set, bool check) {
   return call_without_gil([&](const std::atomic<bool>*) {
     const aar::ScenarioSpec spec = aar::load_scenario(scenario, set);
-    const aar::Simulation check(spec);
+    if (check) {
+      const aar::Simulation built(spec);
+    }
     return aar::resolved_scenario_yaml(spec);
   });
 }
@@ -243,6 +246,7 @@ PYBIND11_MODULE(_core, m) {
       "build_revision", [] { return std::string(aar::build_revision()); },
       "The source revision it was built from (git describe --always --dirty)");
   m.def("resolve", &resolve, py::arg("scenario_path"), py::arg("set") = std::vector<std::string>{},
+        py::arg("check") = true,
         "The resolved scenario as YAML, the text `boomsim run` writes as scenario.resolved.yaml; "
         "InputError for anything `boomsim run` refuses before it starts");
   m.def("run", &run, py::arg("scenario_path"), py::arg("set") = std::vector<std::string>{},
