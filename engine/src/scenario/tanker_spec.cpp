@@ -87,7 +87,7 @@ TankerSpec read_tanker_spec(const YamlMap& m) {
 }
 
 WakeField load_tanker_wake(const TankerSpec& spec) {
-  return WakeField(read_wake_table(spec.wake.value().table_path), spec.wake->fade_distance_m);
+  return WakeField(shared_wake_table(spec.wake.value().table_path), spec.wake->fade_distance_m);
 }
 
 std::vector<std::string> wake_table_mismatches(const TankerSpec& spec, const WakeTable& table,
