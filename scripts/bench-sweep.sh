@@ -16,6 +16,10 @@ for workers in 1 2; do
   runs=$(($(wc -l < "$tmp/w$workers/sweep.csv") - 1))
   awk -v w="$workers" -v n="$runs" -v ns="${wall_ns[$workers]}" \
     'BEGIN { printf "%d worker(s): %d runs in %.1f s (%.1f runs/s)\n", w, n, ns / 1e9, n / (ns / 1e9) }'
+  /usr/bin/python3 -c 'import json, sys
+j = json.load(open(sys.argv[1]))
+print("  phases [s]:", ", ".join(f"{k[:-2]} {v:.1f}" for k, v in j["phase_wall_time_s"].items()),
+      "| a run: median %.1f ms" % (1e3 * j["run_wall_time_s"]["median"]))' "$tmp/w$workers/sweep.json"
 done
 if cmp -s "$tmp/w1/sweep.csv" "$tmp/w2/sweep.csv"; then
   echo "sweep.csv: the same bytes on 1 and 2 workers"

@@ -71,3 +71,37 @@ def test_a_fit_file_with_a_start_outside_its_bounds_is_refused_where_it_is(tmp_p
     assert f"{fit}:4:" in r.stderr and "fit.parameters.boom.K_x_N_per_m.start" in r.stderr, \
         r.stderr
     assert not (tmp_path / "o").exists()
+
+
+def test_a_mode_fit_reaches_its_targets_as_the_modes_report_sees_them(tmp_path):
+    out = tmp_path / "out"
+    fit = os.path.join(SOURCE, "scenarios", "tuning", "thrust_step_surge.fit.yaml")
+    r = subprocess.run([BOOMSIM, "fit", fit, "--out", str(out), "--workers", "2"],
+                       capture_output=True, text=True, timeout=600)
+    assert r.returncode == 0, r.stdout + r.stderr
+    j = json.loads((out / "fit.json").read_text())
+    got = {p["key"]: p["value"] for p in j["parameters"]}
+    # Checked independently: the modes report of the fitted values, through the module.
+    rep = boomsim.modes(SCENARIO, [f"{k}={v!r}" for k, v in got.items()])
+    surge = next(m for m in rep["modes"] if m["name"] == "surge")
+    assert surge["wn_radps"] == pytest.approx(0.22, rel=1e-6)
+    assert surge["zeta"] == pytest.approx(0.7, rel=1e-6)
+    # And the knob that moves omega_n moved the right way: a firmer surge needs a stiffer spring.
+    assert got["boom.K_x_N_per_m"] > 2000.0
+    assert "standard_error_note" in j  # two targets, two parameters: nothing to scale by
+
+
+def test_a_target_mode_the_model_does_not_have_fails_with_its_names(tmp_path):
+    fit = tmp_path / "fit.yaml"
+    fit.write_text(textwrap.dedent(f"""\
+        fit:
+          scenario: {SCENARIO}
+          parameters:
+            boom.K_x_N_per_m: {{start: 2000, min: 500, max: 20000}}
+          target:
+            modes: {{pogo: {{wn_radps: 0.3}}}}
+        """))
+    r = subprocess.run([BOOMSIM, "fit", str(fit), "--out", str(tmp_path / "o"), "--workers", "1"],
+                       capture_output=True, text=True, timeout=300)
+    assert r.returncode == 1
+    assert "no mode 'pogo'" in r.stderr and "surge" in r.stderr, r.stderr

@@ -109,3 +109,19 @@ def test_set_values_are_shortest_round_trip_texts():
     assert sweep_mod.set_value(3) == "3"
     assert sweep_mod.set_value("constraint") == "constraint"
     assert sweep_mod.set_value("5") == '"5"'  # a text that looks like a number stays a text
+
+
+def test_the_shipped_sweep_and_fit_files_read():
+    import glob
+
+    from boomsim import fit as fit_mod
+
+    folder = os.path.join(os.path.dirname(__file__), "..", "..", "scenarios", "tuning")
+    sweeps = sorted(glob.glob(os.path.join(folder, "*.sweep.yaml")))
+    fits = sorted(glob.glob(os.path.join(folder, "*.fit.yaml")))
+    assert sweeps and fits
+    for f in sweeps:
+        s = sweep_mod.read_sweep(f)
+        assert s.design.points() and os.path.isfile(s.scenario)
+    for f in fits:
+        assert fit_mod.read_fit(f).parameters
