@@ -44,7 +44,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .strict_yaml import Node, SpecError, load
-from .sweep import UsageError, _atomic_write, _Parser, _scalar_value, make_client, set_value
+from .sweep import UsageError, _atomic_write, _Parser, make_client, read_base, set_value
 
 _MODE_FIELDS = {"wn_radps": ("wn_radps", "eq"), "zeta": ("zeta", "eq"),
                 "wn_min_radps": ("wn_radps", "min"), "wn_max_radps": ("wn_radps", "max"),
@@ -94,16 +94,7 @@ def read_fit(path: str) -> FitSpec:
     body = load(path, "fit")
     m = body.map()
     base_dir = os.path.dirname(os.path.abspath(path))
-    sn = m.required("scenario", "the base scenario, relative to this file")
-    scenario = os.path.normpath(os.path.join(base_dir, sn.string("a scenario file")))
-    if not os.path.isfile(scenario):
-        raise sn.error(f"{sn.node.value!r} (no such file: {scenario})", "a scenario file")
-    base_set = []
-    s = m.get("set")
-    if s is not None:
-        sm = s.map("a map of scenario keys to values")
-        base_set = [f"{k}={set_value(_scalar_value(sm.get(k)))}" for k in sm.keys()]
-        sm.finish()
+    scenario, base_set = read_base(m, path)
     pn = m.required("parameters", "the free parameters").map("a map of scenario keys")
     if not pn.keys():
         raise pn.owner.error("an empty map", "one free parameter or more")

@@ -77,17 +77,15 @@ def set_value(v) -> str:
         return text if text not in ("true", "false", "null", "~", "") else json.dumps(text)
 
 
-def read_sweep(path: str) -> SweepSpec:
-    body = load(path, "sweep")
-    m = body.map()
+def read_base(m, path: str) -> tuple[str, list[str]]:
+    """A workbench file's base scenario (absolute path) and its fixed overrides (key=value), from
+    the keys `scenario` (relative to the file) and `set`."""
     base_dir = os.path.dirname(os.path.abspath(path))
     scen_node = m.required("scenario", "the base scenario, relative to this file")
     scenario = os.path.normpath(os.path.join(base_dir, scen_node.string("a scenario file")))
     if not os.path.isfile(scenario):
         raise scen_node.error(repr(scen_node.node.value) + " (no such file: " + scenario + ")",
-                              "a scenario file, relative to the sweep file")
-    name_node = m.get("name")
-    name = name_node.string() if name_node else os.path.splitext(os.path.basename(path))[0]
+                              "a scenario file, relative to this file")
     base_set = []
     s = m.get("set")
     if s is not None:
@@ -95,6 +93,15 @@ def read_sweep(path: str) -> SweepSpec:
         for k in sm.keys():
             base_set.append(f"{k}={set_value(_scalar_value(sm.get(k)))}")
         sm.finish()
+    return scenario, base_set
+
+
+def read_sweep(path: str) -> SweepSpec:
+    body = load(path, "sweep")
+    m = body.map()
+    scenario, base_set = read_base(m, path)
+    name_node = m.get("name")
+    name = name_node.string() if name_node else os.path.splitext(os.path.basename(path))[0]
     axes_node = m.required("axes", "the scenario keys to vary")
     design = read_design(m, axes_node)
     amap = axes_node.map()
