@@ -7,7 +7,8 @@
 set(AAR_FUZZ_ENGINE_SOURCES
   aircraft/aircraft_params aircraft/airspeed_input aircraft/atmosphere aircraft/control_schedule
   scenario/flight_condition
-  io/input_error io/input_file dynamics/mass_properties assets/mesh_asset io/output_file
+  io/input_error io/input_file dynamics/mass_properties assets/asset_cache assets/mesh_asset
+  io/output_file
   scenario/scenario scenario/scenario_document scenario/scenario_events io/number_text
   tanker/tanker_path scenario/tanker_spec output/timeseries wake/wake_field
   wake/wake_table io/yaml_reader)
