@@ -455,9 +455,9 @@ def main(argv=None) -> int:
                 os.listdir(a.out) and not os.path.isfile(os.path.join(a.out, "fit.json")))):
             raise UsageError(f"--out {a.out}: found a path with files boomsim did not write, "
                              "expected a new folder or one a fit wrote")
-        os.makedirs(a.out, exist_ok=True)
         client, cluster, _ = make_client(a.scheduler, a.workers)
         try:
+            os.makedirs(a.out, exist_ok=True)
             result = solve(spec, client)
             result["plots"] = fit_plots(spec, result, client, os.path.join(a.out, "plots"))
         finally:

@@ -408,7 +408,12 @@ def make_client(scheduler: str | None, workers: int | None):
                  "distributed.core", "distributed.http.proxy", "tornado"):
         logging.getLogger(name).setLevel(logging.ERROR)
     if scheduler:
-        return Client(scheduler, timeout="20s"), None, scheduler
+        try:
+            return Client(scheduler, timeout="10s"), None, scheduler
+        except (OSError, TimeoutError, ValueError) as e:
+            raise UsageError(f"--scheduler {scheduler}: found no Dask scheduler there ({e}), "
+                             "expected the address of a running scheduler, tcp://HOST:PORT") \
+                from None
     # The local workers are new processes: they import boomsim from where this process did.
     pkg_parent = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
     paths = [pkg_parent] + [p for p in os.environ.get("PYTHONPATH", "").split(os.pathsep) if p]
@@ -435,8 +440,14 @@ def run_sweep(spec: SweepSpec, out_dir: str, *, scheduler=None, workers=None, ke
     t_start = time.monotonic()
     phases = {}
     check_axes(spec)
-    prepare_out(out_dir)
     client, cluster, scheduler_text = make_client(scheduler, workers)
+    try:
+        prepare_out(out_dir)
+    except UsageError:
+        client.close()
+        if cluster is not None:
+            cluster.close()
+        raise
     phases["start_s"] = time.monotonic() - t_start
     try:
         cases, rows = build_cases(spec, out_dir, keep_runs, distributed_resolver(client))

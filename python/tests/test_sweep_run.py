@@ -200,3 +200,13 @@ def test_lhs_sweep_over_the_nine_parameters_records_every_run(tmp_path):
     strata = np.floor((np.log(kx) - math.log(1000)) / (math.log(8000) - math.log(1000)) * 6)
     assert sorted(strata.astype(int)) == list(range(6))
     assert any((out / "plots").glob("parallel_*.png"))
+
+
+def test_a_scheduler_that_is_not_there_is_a_usage_error_and_nothing_is_written(tmp_path):
+    f = sweep_file(tmp_path, GRID)
+    out = tmp_path / "out"
+    r = run("sweep", f, "--out", str(out), "--scheduler", "tcp://127.0.0.1:1", "--quiet")
+    assert r.returncode == 2
+    assert r.stderr.startswith("boomsim: error: --scheduler tcp://127.0.0.1:1: found no Dask "
+                               "scheduler there"), r.stderr
+    assert not out.exists()
