@@ -227,8 +227,8 @@ TEST(OneLoader, AnUncheckedStartIsWarnedAbout) {
       << v.output;
 }
 
-// validate writes nothing, so SIGINT ends it at once with exit status 130 (it used to finish
-// every file first).
+// validate writes nothing, so SIGINT ends it at once with exit status 130, before it has read
+// every file.
 TEST(OneLoader, ValidateStopsPromptlyOnSigint) {
   const std::string f = source_path("scenarios/latched_hold.yaml").string();
   std::vector<std::string> args{AAR_BOOMSIM_EXE, "validate"};

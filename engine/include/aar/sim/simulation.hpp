@@ -120,7 +120,7 @@ class Simulation {
   std::unique_ptr<MeshCompoundShape> ownship_shape_;  ///< the ownship's mesh hulls (or null)
   std::optional<std::string> ownship_mesh_file_;
   // What several output columns read, worked out once per output row (TimeSeries'
-  // before-sample hook) with the very calls each column used to make.
+  // before-sample hook) with the same calls each column would make on its own.
   struct RowValues {
     double t_s = 0.0;
     Vec3 p_W_m = Vec3::Zero(), v_W_mps = Vec3::Zero(), w_OB_radps = Vec3::Zero();
