@@ -109,7 +109,7 @@ def read_axis(key: str, node: Node) -> Axis:
     if kind == "values":
         return Axis(key, kind, _values(v))
     if kind in ("linspace", "logspace"):
-        items = v.items(f"[first, last, count]")
+        items = v.items("[first, last, count]")
         if len(items) != 3:
             raise v.error(f"a list of {len(items)}", "[first, last, count]")
         positive = kind == "logspace"

@@ -32,11 +32,9 @@ degree of freedom) and their correlation matrix, which shows the knobs the data 
 
 from __future__ import annotations
 
-import argparse
 import json
 import math
 import os
-import signal
 import sys
 import time
 from dataclasses import dataclass, field
@@ -44,7 +42,8 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .strict_yaml import Node, SpecError, load
-from .sweep import UsageError, _atomic_write, _Parser, make_client, read_base, set_value
+from .sweep import (UsageError, _atomic_write, _Parser, close_client, make_client, read_base,
+                    set_value)
 
 _MODE_FIELDS = {"wn_radps": ("wn_radps", "eq"), "zeta": ("zeta", "eq"),
                 "wn_min_radps": ("wn_radps", "min"), "wn_max_radps": ("wn_radps", "max"),
@@ -237,8 +236,6 @@ class Problem:
         self.scale = np.array([p.start for p in spec.parameters])
         self.cache: dict[tuple, np.ndarray] = {}
         self.evaluations = 0
-        self.names = ([t.name for t in spec.mode_targets] if spec.mode_targets else
-                      [c for c in spec.history.channels])
 
     def values(self, z: np.ndarray) -> np.ndarray:
         return z * self.scale
@@ -442,13 +439,9 @@ def main(argv=None) -> int:
                        "130 interrupted.")
     p.add_argument("fit_file", help="fit file (YAML)")
     p.add_argument("--out", required=True, help="output folder (fit.json, plots/); created")
-    p.add_argument("--scheduler", help="address of a running Dask scheduler, tcp://HOST:PORT")
-    p.add_argument("--workers", type=int, help="local worker processes (default: one per core)")
+    p.add_dask_options()
     p.add_argument("--quiet", action="store_true", help="print nothing but errors")
-    a = p.parse_args(argv)
-    if a.workers is not None and a.workers < 1:
-        p.error(f"--workers: found {a.workers}, expected 1 or more")
-    signal.signal(signal.SIGTERM, lambda *_: (_ for _ in ()).throw(KeyboardInterrupt()))
+    a = p.parse_workbench_args(argv)
     try:
         spec = read_fit(a.fit_file)
         if os.path.exists(a.out) and (not os.path.isdir(a.out) or (
@@ -461,9 +454,7 @@ def main(argv=None) -> int:
             result = solve(spec, client)
             result["plots"] = fit_plots(spec, result, client, os.path.join(a.out, "plots"))
         finally:
-            client.close()
-            if cluster is not None:
-                cluster.close()
+            close_client(client, cluster)
     except (SpecError, UsageError) as e:
         sys.stderr.write(f"boomsim: error: {e}\n")
         return 2

@@ -8,8 +8,6 @@ made-up zero. The latched modes' natural frequency and damping come from the mod
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 
 # name -> (unit-bearing description, function of the run)
@@ -152,7 +150,3 @@ def evaluate(run, names: list[str]) -> dict:
 
 def is_text(name: str) -> bool:
     return name == "disconnect_causes"
-
-
-def finite_or_nan(v) -> float:
-    return v if isinstance(v, float) and math.isfinite(v) else _NAN

@@ -426,6 +426,13 @@ def make_client(scheduler: str | None, workers: int | None):
     return Client(cluster), cluster, f"local:{n}"
 
 
+def close_client(client, cluster) -> None:
+    """Closes what make_client opened: the client, and the local cluster if it made one."""
+    client.close()
+    if cluster is not None:
+        cluster.close()
+
+
 class UsageError(Exception):
     pass
 
@@ -444,9 +451,7 @@ def run_sweep(spec: SweepSpec, out_dir: str, *, scheduler=None, workers=None, ke
     try:
         prepare_out(out_dir)
     except UsageError:
-        client.close()
-        if cluster is not None:
-            cluster.close()
+        close_client(client, cluster)
         raise
     phases["start_s"] = time.monotonic() - t_start
     try:
@@ -512,9 +517,7 @@ def run_sweep(spec: SweepSpec, out_dir: str, *, scheduler=None, workers=None, ke
     except KeyboardInterrupt:
         raise Interrupted() from None
     finally:
-        client.close()
-        if cluster is not None:
-            cluster.close()
+        close_client(client, cluster)
     summary = sweep_json(spec, rows, scheduler_text, reused, time.monotonic() - t_start)
     summary["plots"] = drawn
     summary["phase_wall_time_s"] = phases
@@ -563,6 +566,21 @@ class _Parser(argparse.ArgumentParser):
                          "--help)\n")
         sys.exit(2)
 
+    def add_dask_options(self) -> None:
+        """--scheduler and --workers, which the sweep and the fit share."""
+        self.add_argument("--scheduler", help="address of a running Dask scheduler, "
+                          "tcp://HOST:PORT (default: a local cluster)")
+        self.add_argument("--workers", type=int,
+                          help="local worker processes (default: one per core)")
+
+    def parse_workbench_args(self, argv):
+        """The arguments, --workers checked; SIGTERM then stops the command as Ctrl-C does."""
+        a = self.parse_args(argv)
+        if a.workers is not None and a.workers < 1:
+            self.error(f"--workers: found {a.workers}, expected 1 or more")
+        signal.signal(signal.SIGTERM, lambda *_: (_ for _ in ()).throw(KeyboardInterrupt()))
+        return a
+
 
 def main(argv=None) -> int:
     p = _Parser(prog="boomsim sweep",
@@ -573,16 +591,11 @@ def main(argv=None) -> int:
     p.add_argument("sweep_file", help="sweep file (YAML)")
     p.add_argument("--out", required=True, help="output folder (created; a sweep folder is "
                    "taken back and its finished runs skipped)")
-    p.add_argument("--scheduler", help="address of a running Dask scheduler, tcp://HOST:PORT "
-                   "(default: a local cluster)")
-    p.add_argument("--workers", type=int, help="local worker processes (default: one per core)")
+    p.add_dask_options()
     p.add_argument("--keep-runs", action="store_true",
                    help="keep each run's folder in OUT/runs (default: metrics only)")
     p.add_argument("--quiet", action="store_true", help="no progress on stderr")
-    a = p.parse_args(argv)
-    if a.workers is not None and a.workers < 1:
-        p.error(f"--workers: found {a.workers}, expected 1 or more")
-    signal.signal(signal.SIGTERM, lambda *_: (_ for _ in ()).throw(KeyboardInterrupt()))
+    a = p.parse_workbench_args(argv)
     try:
         spec = read_sweep(a.sweep_file)
         s = run_sweep(spec, a.out, scheduler=a.scheduler, workers=a.workers,
